@@ -1,0 +1,116 @@
+// sloshingMPS: the case as the numerics see it.
+//
+// Plain data filled by the case reader (src/io) from an OpenFOAM-style case
+// directory and consumed by the numerics (src/numerics). Neither side knows
+// how the other works; this header is the whole contract between them.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace mps
+{
+
+using vec3 = std::array<double, 3>;
+
+// system/tankDict. The tank occupies 0 <= x <= length, 0 <= y <= breadth,
+// 0 <= z <= height; gravity along -z. In 2D the particles lie in the x-z
+// plane y = breadth/2.
+struct TankGeometry
+{
+    enum class Shape { rectangular, chamfered };
+
+    Shape shape = Shape::rectangular;
+    double length = 0;           // x
+    double breadth = 0;          // y
+    double height = 0;           // z
+    // (width height) cut from the bottom and top corners of the y-z section
+    double lowerChamferWidth = 0;
+    double lowerChamferHeight = 0;
+    double upperChamferWidth = 0;
+    double upperChamferHeight = 0;
+    double fillDepth = 0;
+    int dimension = 2;           // 2: x-z plane at mid-breadth; 3: full tank
+    double particleSpacing = 0;  // l0
+
+    // Optional water column (dam break): when columnLength > 0 the fluid
+    // fills 0 <= x <= columnLength, 0 <= z <= fillDepth only.
+    double columnLength = 0;
+};
+
+// constant/transportProperties (the water phase) and constant/g
+struct Fluid
+{
+    double rho = 1000;
+    double nu = 1e-6;
+};
+
+// system/controlDict
+struct Control
+{
+    std::string startFrom = "startTime";  // startTime | latestTime
+    double startTime = 0;
+    double endTime = 0;
+    double deltaT = 0;
+    bool adjustTimeStep = true;
+    double maxCo = 0.2;
+    double maxDeltaT = 1e300;
+    std::string writeControl = "adjustableRunTime";  // or timeStep, runTime
+    double writeInterval = 0;
+};
+
+// system/mpsDict: numerics only. Radii are in units of particleSpacing.
+struct MpsNumerics
+{
+    double numberDensityRadius = 2.1;  // re for number density and gradient
+    double laplacianRadius = 4.0;      // re for the Laplacian (PPE, viscosity)
+    double sourceBlending = 0.01;      // gamma of the mixed PPE source, eq. (8)
+    double surfaceThreshold = 0.80;    // n < beta1 n0: surface
+    double surfaceUpperThreshold = 0.97;  // n > beta2 n0: interior
+    double surfaceVectorRatio = 0.9;   // |F| > ratio |F|0: surface, eq. (10)
+    double collisionDistance = 0.5;    // in l0: pairs closer than this collide
+    double collisionRestitution = 0.2;
+    int dummyLayers = -1;              // < 0: enough to cover laplacianRadius
+    double sensorRadius = 2.1;         // in l0: kernel radius of a pressure sensor
+    // pressure solve
+    double pressureTolerance = 1e-8;   // relative residual
+    int pressureMaxIter = 2000;
+    std::string pressurePreconditioner = "incompleteCholesky";  // or diagonal
+};
+
+// A tankProbes entry of controlDict's functions
+struct ProbeSet
+{
+    std::string name;
+    std::vector<std::string> fields{"p"};
+    std::vector<std::string> sensorNames;
+    std::vector<vec3> locations;       // tank frame
+    double sensorDiameter = 0;
+};
+
+// A tankWaveGauges entry of controlDict's functions
+struct GaugeSet
+{
+    std::string name;
+    std::vector<std::string> gaugeNames;
+    std::vector<vec3> locations;       // (x y .) in the tank frame; z ignored
+};
+
+struct CaseDescription
+{
+    std::string caseDir;
+    TankGeometry tank;
+    Fluid water;
+    vec3 gravity{0, 0, -9.81};
+    Control control;
+    MpsNumerics numerics;
+    std::vector<ProbeSet> probes;
+    std::vector<GaugeSet> gauges;
+    // constant/dynamicMeshDict: empty when the tank is at rest
+    std::string motionFunction;
+};
+
+} // namespace mps

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "writeSchedule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mps
+{
+
+namespace
+{
+
+// a step may grow by this factor at most when steps are spread towards a
+// write time (OpenFOAM's own bound on the growth of deltaT)
+constexpr double maxGrowth = 1.2;
+
+} // namespace
+
+WriteSchedule::WriteSchedule(const Control& control, double startTime)
+:
+    adjustTimeStep_(control.adjustTimeStep),
+    startTime_(startTime),
+    endTime_(control.endTime),
+    interval_(control.writeInterval)
+{
+    if (control.writeControl == "timeStep")
+    {
+        mode_ = Mode::timeStep;
+    }
+    else if (control.writeControl == "runTime")
+    {
+        mode_ = Mode::runTime;
+    }
+    else if (control.writeControl == "adjustableRunTime" || control.writeControl == "adjustable")
+    {
+        mode_ = Mode::adjustableRunTime;
+    }
+    else
+    {
+        throw std::invalid_argument("unknown writeControl '" + control.writeControl + "'");
+    }
+    if (!(interval_ > 0))
+    {
+        throw std::invalid_argument("writeInterval must be positive");
+    }
+}
+
+long WriteSchedule::writeIndex(double time, double deltaT) const
+{
+    return static_cast<long>(std::floor((time - startTime_ + 0.5*deltaT)/interval_));
+}
+
+double WriteSchedule::stepLimit(double time, double lastDeltaT) const
+{
+    double target = endTime_;
+    if (mode_ == Mode::adjustableRunTime && adjustTimeStep_)
+    {
+        target = std::min(target, startTime_ + static_cast<double>(lastIndex_ + 1)*interval_);
+    }
+    const double remaining = target - time;
+    if (!(lastDeltaT > 0) || remaining <= 0)
+    {
+        return std::max(remaining, 0.0);
+    }
+    // equal steps of at most maxGrowth*lastDeltaT; the tolerance keeps a
+    // remainder of exactly k steps (up to rounding) at k steps
+    const double steps = std::max(1.0, std::ceil(remaining/(maxGrowth*lastDeltaT) - 1e-9));
+    return remaining/steps;
+}
+
+bool WriteSchedule::reached(double time, double deltaT, long stepsDone)
+{
+    if (mode_ == Mode::timeStep)
+    {
+        const long every = std::max(1L, std::lround(interval_));
+        return stepsDone % every == 0;
+    }
+    const long index = writeIndex(time, deltaT);
+    if (index > lastIndex_)
+    {
+        lastIndex_ = index;
+        return true;
+    }
+    return false;
+}
+
+bool WriteSchedule::finished(double time) const
+{
+    return time >= endTime_ - 1e-9*std::max(1.0, std::fabs(endTime_));
+}
+
+} // namespace mps

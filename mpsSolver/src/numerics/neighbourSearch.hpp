@@ -1,0 +1,81 @@
+// sloshingMPS: neighbour search.
+//
+// A cell-linked list bins the particles (a counting sort of indices; the
+// particle store itself is never reordered), and a neighbour list in
+// compressed rows (CSR) holds, for each particle, every other particle
+// closer than the search radius. The list is built once per time step and
+// shared by every operator of that step; operators recompute distances from
+// the current positions, so a list built with a skin stays valid while no
+// particle has moved more than half the skin.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "particles.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mps
+{
+
+class CellList
+{
+public:
+    // Cells are cubes of side >= minimumCellSize over the particles'
+    // bounding box; the side grows if needed to keep the number of cells
+    // within a few per particle, so one stray particle cannot blow up the
+    // grid. Throws std::runtime_error on a non-finite position.
+    void build(const Particles& particles, double minimumCellSize);
+
+    double cellSize() const { return cellSize_; }
+    int cellsX() const { return dims_[0]; }
+    int cellsY() const { return dims_[1]; }
+    int cellsZ() const { return dims_[2]; }
+
+    // Cell coordinates of particle i.
+    void cellOf(std::size_t i, int& cx, int& cy, int& cz) const;
+
+    // Particles of cell (cx, cy, cz), ascending index:
+    // sorted()[cellBegin(c)] ... sorted()[cellBegin(c + 1) - 1].
+    std::size_t cellIndex(int cx, int cy, int cz) const
+    {
+        return static_cast<std::size_t>(cx)
+            + static_cast<std::size_t>(dims_[0])
+                *(static_cast<std::size_t>(cy) + static_cast<std::size_t>(dims_[1])*static_cast<std::size_t>(cz));
+    }
+    std::int32_t cellBegin(std::size_t c) const { return cellStart_[c]; }
+    const std::vector<std::int32_t>& sorted() const { return sorted_; }
+
+private:
+    double cellSize_ = 0;
+    double origin_[3] = {0, 0, 0};
+    int dims_[3] = {1, 1, 1};
+    std::vector<std::int32_t> cellOfParticle_;
+    std::vector<std::int32_t> cellStart_;  // size cells + 1
+    std::vector<std::int32_t> sorted_;     // particle indices, by cell
+};
+
+class NeighbourList
+{
+public:
+    // Every pair i != j with |r_ij| < radius; radius <= cells.cellSize().
+    // Within a row, neighbours come in cell order, then ascending index, so
+    // the list (and every sum over it) does not depend on the thread count.
+    void build(const Particles& particles, const CellList& cells, double radius);
+
+    double radius() const { return radius_; }
+    std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+    std::size_t pairs() const { return indices_.size(); }
+    std::size_t begin(std::size_t i) const { return offsets_[i]; }
+    std::size_t end(std::size_t i) const { return offsets_[i + 1]; }
+    std::int32_t neighbour(std::size_t k) const { return indices_[k]; }
+
+private:
+    double radius_ = 0;
+    std::vector<std::size_t> offsets_;
+    std::vector<std::int32_t> indices_;
+};
+
+} // namespace mps

@@ -1,0 +1,120 @@
+// sloshingMPS: the MPS particle-interaction models, paper eqs. (4)-(7), (9)
+// and the divergence of velocity.
+//
+// Every operator takes the step's neighbour list (whose radius may exceed
+// the operator's: pairs beyond the operator's radius are skipped) and
+// recomputes distances from the current positions. An operator writes its
+// result for the particles whose type is in `targets` and sums over the
+// neighbours whose type is in `sources`; other entries are left untouched.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "latticeReference.hpp"
+#include "neighbourSearch.hpp"
+#include "particles.hpp"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mps
+{
+
+using TypeMask = std::uint8_t;
+
+constexpr TypeMask maskOf(ParticleType t)
+{
+    return static_cast<TypeMask>(1u << static_cast<unsigned>(t));
+}
+constexpr TypeMask fluidOnly = maskOf(ParticleType::fluid);
+constexpr TypeMask pressureCarriers = maskOf(ParticleType::fluid) | maskOf(ParticleType::wall);
+constexpr TypeMask allTypes = pressureCarriers | maskOf(ParticleType::dummy);
+
+inline bool inMask(TypeMask mask, ParticleType t)
+{
+    return (mask & maskOf(t)) != 0;
+}
+
+struct VectorField
+{
+    std::vector<double> x, y, z;
+
+    void assign(std::size_t n, double value = 0)
+    {
+        x.assign(n, value);
+        y.assign(n, value);
+        z.assign(n, value);
+    }
+};
+
+// Radius and leading factor of eqs. (5), (9) and the divergence: D/n0.
+struct GradientModel
+{
+    double radius = 0;
+    double coefficient = 0;
+    int dimension = 2;
+
+    static GradientModel from(const LatticeReference& ref)
+    {
+        return {ref.numberDensityRadius, ref.dimension/ref.n0, ref.dimension};
+    }
+};
+
+// Radius and leading factor of eq. (6): 2D/(n0 lambda), both at the
+// Laplacian radius.
+struct LaplacianModel
+{
+    double radius = 0;
+    double coefficient = 0;
+
+    static LaplacianModel from(const LatticeReference& ref)
+    {
+        return {ref.laplacianRadius, 2.0*ref.dimension/(ref.n0Laplacian*ref.lambda)};
+    }
+};
+
+// eq. (4) over neighbours of every type, for every particle.
+void numberDensity(const Particles& particles, const NeighbourList& neighbours,
+                   double radius, std::vector<double>& n);
+
+// eq. (6) of a scalar field.
+void laplacian(const Particles& particles, const NeighbourList& neighbours,
+               const LaplacianModel& model, const std::vector<double>& phi,
+               TypeMask targets, TypeMask sources, std::vector<double>& out);
+
+// eq. (6) of the particles' velocity (u, v, w).
+void velocityLaplacian(const Particles& particles, const NeighbourList& neighbours,
+                       const LaplacianModel& model, TypeMask targets, TypeMask sources,
+                       VectorField& out);
+
+// eq. (5) in the form
+//   <grad p>_i = D/n0 sum_j (p_j - p_min,i) (r_j - r_i)/|r_ij|^2 W(r_ij),
+// p_min,i the least pressure among i and its neighbours (within the radius,
+// of a source type). Chosen over the paper's (p_j + p_i) because it is
+// exactly zero for a constant field whatever the neighbourhood, and its
+// pairwise forces are always repulsive, which resists particle clustering.
+// Known bias: where the neighbourhood is not symmetric (free surface, wall,
+// disordered particles) it adds (p_i - p_min,i) D/n0 sum_j e_ij W/|r_ij|,
+// which pushes i away from the side with neighbours; the (p_j + p_i) form
+// adds 2 p_i times the same sum, i.e. the full pressure level instead of
+// the local pressure difference. On a symmetric lattice neighbourhood both
+// are exact for a linear field.
+void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
+                      const GradientModel& model, const std::vector<double>& p,
+                      TypeMask targets, TypeMask sources, VectorField& out);
+
+// <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_ij|^2 W(r_ij), of the
+// particles' velocity.
+void velocityDivergence(const Particles& particles, const NeighbourList& neighbours,
+                        const GradientModel& model, TypeMask targets, TypeMask sources,
+                        std::vector<double>& out);
+
+// eq. (9) of one particle: F_i = D/n0 sum_j (r_i - r_j)/|r_ij| W(r_ij), over
+// neighbours of every type. Points away from the neighbours, towards the
+// free surface.
+std::array<double, 3> surfaceVector(const Particles& particles, const NeighbourList& neighbours,
+                                    const GradientModel& model, std::size_t i);
+
+} // namespace mps

@@ -1,0 +1,48 @@
+// sloshingMPS: free-surface detection.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "surfaceDetection.hpp"
+
+#include "operators.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+namespace mps
+{
+
+void detectSurface(const Particles& particles, const NeighbourList& neighbours,
+                   const LatticeReference& ref, const SurfaceCriteria& criteria,
+                   const std::vector<double>& n, std::vector<std::uint8_t>& surface)
+{
+    surface.resize(particles.size());
+    const GradientModel model = GradientModel::from(ref);
+    const double lower = criteria.lowerThreshold*criteria.n0;
+    const double upper = criteria.upperThreshold*criteria.n0;
+    const double alpha = criteria.vectorRatio*criteria.flatSurfaceVector;
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(particles.size());
+
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        if (particles.type[i] == ParticleType::dummy)
+        {
+            surface[i] = 0;
+            continue;
+        }
+        bool isSurface = false;
+        if (n[i] < lower)
+        {
+            isSurface = true;
+        }
+        else if (n[i] <= upper)
+        {
+            const auto F = surfaceVector(particles, neighbours, model, i);
+            isSurface = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]) > alpha;
+        }
+        surface[i] = isSurface ? 1 : 0;
+    }
+}
+
+} // namespace mps

@@ -1,0 +1,43 @@
+// sloshingMPS: free-surface detection, paper eqs. (9)-(10).
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "caseDescription.hpp"
+#include "latticeReference.hpp"
+#include "neighbourSearch.hpp"
+#include "particles.hpp"
+
+#include <vector>
+
+namespace mps
+{
+
+struct SurfaceCriteria
+{
+    double n0 = 0;                 // reference number density (numberDensityRadius)
+    double lowerThreshold = 0.80;  // beta1: n < beta1 n0 is surface
+    double upperThreshold = 0.97;  // beta2: n > beta2 n0 is interior
+    double vectorRatio = 0.9;      // in between: surface when |F| > ratio |F|0
+    double flatSurfaceVector = 0;  // |F|0
+
+    static SurfaceCriteria from(const LatticeReference& ref, const MpsNumerics& numerics)
+    {
+        return {ref.n0, numerics.surfaceThreshold, numerics.surfaceUpperThreshold,
+                numerics.surfaceVectorRatio, ref.flatSurfaceVector};
+    }
+};
+
+// Two-stage test on fluid and wall particles (dummies are never surface):
+// a particle with few neighbours is surface; one with a nearly full
+// neighbourhood is surface only if the neighbours are lopsided (|F| large).
+// Wall particles take the same test so that a wall above the water, or a
+// wall the water is leaving, is a Dirichlet boundary (p = 0) rather than a
+// sealed one; under the water their neighbourhood (fluid, wall, dummies) is
+// full and they stay in the pressure solve. n is the number density at the
+// current positions (eq. 4, numberDensityRadius, all neighbour types).
+void detectSurface(const Particles& particles, const NeighbourList& neighbours,
+                   const LatticeReference& ref, const SurfaceCriteria& criteria,
+                   const std::vector<double>& n, std::vector<std::uint8_t>& surface);
+
+} // namespace mps

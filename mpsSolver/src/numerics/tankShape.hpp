@@ -1,0 +1,60 @@
+// sloshingMPS: the tank as a convex set of half-spaces.
+//
+// The tank is a box, or a prism along x whose y-z section is the box with
+// its four corners chamfered (an octagon). Both are convex, so the tank is
+// the intersection of half-spaces a.p <= b and the largest a.p - b over the
+// faces is a signed "distance" to the wall: negative inside, positive
+// outside, with mitred (sharp) corners when offset outwards. The particle
+// generator layers the wall and dummy particles by it.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "caseDescription.hpp"
+
+#include <vector>
+
+namespace mps
+{
+
+class TankShape
+{
+public:
+    // In 2D only the x and z faces exist: the chamfers do not reach the
+    // plane y = breadth/2 (rejected when they would).
+    explicit TankShape(const TankGeometry& tank);
+
+    // max over faces of (a.p - b)/|a|_inf. On a face along a lattice axis
+    // this is the Euclidean distance; on an inclined face the band
+    // 0 <= d < l0 holds exactly one lattice point per lattice column
+    // (a thin digital plane), which makes "one wall layer" well defined.
+    double layerDistance(double x, double y, double z) const;
+
+    // max over faces of (a.p - b)/|a|_2: the Euclidean distance to the
+    // nearest face plane, a lower bound of the distance to the tank
+    // surface outside the tank.
+    double faceDistance(double x, double y, double z) const;
+
+    // Strictly inside every face (on a face counts as outside).
+    bool contains(double x, double y, double z) const
+    {
+        return layerDistance(x, y, z) < 0;
+    }
+
+private:
+    struct Face
+    {
+        double ax, ay, az, b;
+        double infNorm, twoNorm;
+    };
+
+    void addFace(double ax, double ay, double az, double b);
+
+    std::vector<Face> faces_;
+};
+
+// Throws std::invalid_argument naming the first geometry entry that makes no
+// sense (non-positive size or spacing, chamfers that do not fit).
+void checkTankGeometry(const TankGeometry& tank);
+
+} // namespace mps
