@@ -58,7 +58,7 @@ inline Signal operator*(const Signal& a, const Signal& b)
 // r(0) = r'(0) = 0 and r(T) = 1, r'(T) = 0, so a ramped signal starts
 // with zero value and velocity and joins the unramped one with continuous
 // velocity. r''(T-) = -pi^2/(2 T^2) while r'' = 0 after T: the ramped
-// acceleration jumps at t = T by -pi^2/(2 T^2) s(T) unless s(T) = 0.
+// acceleration steps up at t = T by pi^2/(2 T^2) s(T) unless s(T) = 0.
 // T <= 0 means no ramp. Intended for t >= 0.
 inline Signal rampSignal(const double t, const double T)
 {

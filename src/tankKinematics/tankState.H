@@ -43,10 +43,13 @@ struct State
         return centre + translation;
     }
 
-    // Lab position of the tank-frame point p0.
+    // Lab position of the tank-frame point p0. Written as p0 plus the
+    // displacement so that the identity map returns p0 bit for bit and
+    // small motions keep the precision of the coordinates.
     Vector transform(const Vector& p0) const
     {
-        return centre + translation + R*(p0 - centre);
+        const Vector r(p0 - centre);
+        return p0 + translation + (R*r - r);
     }
 
     // Lab velocity of the tank-frame point p0.
@@ -65,7 +68,9 @@ struct State
     // Tank-frame point now at the lab position x (inverse of transform).
     Vector toTankFrame(const Vector& x) const
     {
-        return centre + transpose(R)*(x - centre - translation);
+        const Vector y(x - translation);
+        const Vector r(y - centre);
+        return y + (transpose(R)*r - r);
     }
 
     // Lab-frame vector expressed in tank axes (e.g. gravity for the MPS).

@@ -12,15 +12,19 @@ falling back).
 Definitions (A is the amplitude of the cycle, ``peak - baseline``)
 -------------------------------------------------------------------
 cycle n
-    The interval ``[t0 + n T, t0 + (n + 1) T)``. Only cycles the samples cover
-    completely are analysed (first sample at most 1.5 sample spacings after
-    the start, last at most 1.5 spacings before the end); ``skip_cycles=N``
-    drops cycles n < N, the start-up transient. ``t0="auto"`` puts the cycle
-    boundaries in the quietest phase of the phase-averaged signal (the middle
-    of the longest phase interval whose mean lies within 10 % of the range
-    above the lowest mean), so that an impact is never cut in two; ``t0`` may
-    also be given in seconds (``t0=0``: boundaries at multiples of T from the
-    start of the excitation).
+    The interval ``[t0 + n T, t0 + (n + 1) T)``, the excitation starting at
+    t = 0. Only cycles the samples cover completely are analysed (first
+    sample at most 1.5 sample spacings after the start, last at most 1.5
+    spacings before the end); ``skip_cycles=N`` drops cycles n < N, the
+    start-up transient. ``t0="auto"`` (default) puts the cycle boundaries in
+    the quietest phase of the phase-averaged signal (the middle of the
+    longest phase interval whose mean lies within 10 % of the range above the
+    lowest mean), so that an impact is never cut in two: t0 is the point of
+    the middle half of that interval nearest to a multiple of T
+    (``-T/2 <= t0 <= T/2``; 0 when the multiples of T are quiet already), so
+    cycle n stays the n-th excitation cycle ``[n T, (n + 1) T)`` as far as
+    possible. ``t0`` may also be given in seconds (``t0=0``: boundaries at
+    the multiples of T).
 baseline
     The ``baseline_quantile`` quantile (default 0.1) of the cycle's samples:
     the dry level of a sensor above the liquid, or the low end of the
@@ -190,11 +194,14 @@ def _median_spacing(t: np.ndarray) -> float:
 
 def quiet_phase(times: np.ndarray, values: np.ndarray, period: float,
                 nbins: Optional[int] = None) -> float:
-    """The phase offset t0 in [0, T) of the quietest part of the cycle.
+    """A cycle-boundary offset t0 (s, -T/2 <= t0 < T/2) in a quiet phase.
 
-    The signal is folded with the period and averaged in phase bins; t0 is
-    the centre of the longest (circular) run of bins whose mean lies within
-    10 % of the range above the lowest bin mean. Used for ``t0="auto"``.
+    The signal is folded with the period and averaged in phase bins. The
+    quiet interval is the longest (circular) run of bins whose mean lies
+    within 10 % of the range above the lowest bin mean; t0 is the point of
+    the middle half of that interval nearest to phase 0, i.e. 0 whenever the
+    multiples of T already fall in the quiet part of the cycle. Used for
+    ``t0="auto"``.
     """
     t = np.asarray(times, dtype=float)
     v = np.asarray(values, dtype=float)
@@ -220,12 +227,11 @@ def quiet_phase(times: np.ndarray, values: np.ndarray, period: float,
     quiet = mean <= lo + 0.1 * (hi - lo)
     if np.all(quiet):
         return 0.0
-    # longest circular run of quiet bins: start after a loud bin
+    # longest circular run of quiet bins, scanning from a loud bin
     first_loud = int(np.argmin(quiet))
-    order = np.roll(np.arange(nbins), -first_loud)
     best_len, best_start, run_len, run_start = 0, 0, 0, 0
-    for pos, idx in enumerate(order):
-        if quiet[idx]:
+    for pos in range(nbins):
+        if quiet[(first_loud + pos) % nbins]:
             if run_len == 0:
                 run_start = pos
             run_len += 1
@@ -233,9 +239,21 @@ def quiet_phase(times: np.ndarray, values: np.ndarray, period: float,
                 best_len, best_start = run_len, run_start
         else:
             run_len = 0
-    centre_pos = best_start + 0.5 * best_len
-    centre_bin = (first_loud + centre_pos) % nbins
-    return float(centre_bin / nbins * period) % period
+    # the run covers phases [r0, r1] (in cycles, r0 may exceed 1)
+    r0 = (first_loud + best_start) / nbins
+    r1 = r0 + best_len / nbins
+    m0, m1 = r0 + 0.25 * (r1 - r0), r1 - 0.25 * (r1 - r0)
+    # the point of [m0, m1] nearest to an integer phase
+    best = None
+    for k in {math.floor(m0), math.ceil(m0), math.floor(m1), math.ceil(m1)}:
+        x = min(max(float(k), m0), m1)
+        if best is None or abs(x - k) < abs(best[0] - best[1]):
+            best = (x, k)
+    phase0 = best[0] - best[1]          # in [-1/2, 1/2]
+    t0 = phase0 * period
+    if t0 >= 0.5 * period:
+        t0 -= period
+    return float(t0)
 
 
 def _crossing(t: np.ndarray, p: np.ndarray, i_in: int, i_out: int,

@@ -153,7 +153,8 @@ def _to_float(token: str, path: Path, lineno: int, what: str) -> float:
 class _Header:
     names: list = field(default_factory=list)
     locations: np.ndarray = None
-    data_start: int = 0
+    data_start: int = 0      # 0-based index of the first data line
+    header_end: int = 0      # 1-based number of the last header line
 
 
 def _parse_location(text: str, path: Path, lineno: int) -> np.ndarray:
@@ -174,6 +175,7 @@ def _parse_header(lines: Sequence[str], path: Path) -> _Header:
     probe_columns = None     # indices listed by the stock "# Probe 0 1" line
     time_names = None        # names on the "# Time ..." line (may be empty)
     time_line = None
+    header_end = 0
     data_start = len(lines)  # 0-based index of the first data line
     for i, raw in enumerate(lines):
         line = raw.strip()
@@ -182,7 +184,7 @@ def _parse_header(lines: Sequence[str], path: Path) -> _Header:
         if not line.startswith("#"):
             data_start = i
             break
-        n = i + 1
+        n = header_end = i + 1
         m = _LOCATION_LINE.match(line)
         if m:
             idx = int(m.group(2))
@@ -215,6 +217,11 @@ def _parse_header(lines: Sequence[str], path: Path) -> _Header:
         raise SensorFileError(path, time_line,
                               "column header names no sensor columns")
 
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        raise SensorFileError(path, time_line,
+                              f"duplicate column names {' '.join(duplicates)}")
+
     # Locations: by name for named sensors, by index for stock probes.
     by_name = {name: loc for (name, loc) in by_index.values() if name}
     locations = np.full((len(names), 3), np.nan)
@@ -224,7 +231,7 @@ def _parse_header(lines: Sequence[str], path: Path) -> _Header:
         elif re.fullmatch(r"\d+", name) and int(name) in by_index:
             locations[j] = by_index[int(name)][1]
     return _Header(names=names, locations=locations,
-                   data_start=data_start)
+                   data_start=data_start, header_end=header_end)
 
 
 # --------------------------------------------------------------------------
@@ -341,7 +348,7 @@ def read_probes_file(path: PathLike, allow_empty: bool = False,
 
     if not times:
         if not allow_empty:
-            raise SensorFileError(path, max(header.data_start, 1),
+            raise SensorFileError(path, max(header.header_end, 1),
                                   "no data rows after the header")
         shape = (0, k)
         values = np.zeros(shape)

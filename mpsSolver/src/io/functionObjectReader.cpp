@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "functionObjectReader.hpp"
+
+#include <cstdio>
+
+namespace mps
+{
+
+namespace
+{
+
+std::string vectorText(const vec3& v)
+{
+    char buffer[96];
+    std::snprintf(buffer, sizeof buffer, "(%g %g %g)", v[0], v[1], v[2]);
+    return buffer;
+}
+
+// one sensor's location, checked against the tank (z only if checkZ)
+vec3 sensorLocation
+(
+    const Dictionary& sensor,
+    const std::string& setName,
+    const TankGeometry& tank,
+    bool checkZ
+)
+{
+    const vec3 location = sensor.get<vec3>("location");
+    const double tolerance = tank.particleSpacing;
+    const vec3 upper{tank.length, tank.breadth, tank.height};
+    for (int k = 0; k < (checkZ ? 3 : 2); ++k)
+    {
+        if (location[k] < -tolerance || location[k] > upper[k] + tolerance)
+        {
+            throwKeywordError
+            (
+                sensor.lookupEntry("location").where(), "location",
+                "sensor '" + sensor.name().substr(sensor.name().rfind('.') + 1)
+              + "' of '" + setName + "' at " + vectorText(location)
+              + " is outside the tank (0 0 0) " + vectorText(upper)
+              + " by more than one particleSpacing"
+            );
+        }
+    }
+    return location;
+}
+
+// the sensors of a set: sub-dictionaries name { location (x y z); }
+void readSensors
+(
+    const Dictionary& sensors,
+    const std::string& setName,
+    const TankGeometry& tank,
+    bool checkZ,
+    std::vector<std::string>& names,
+    std::vector<vec3>& locations
+)
+{
+    for (const std::string& name : sensors.keys())
+    {
+        const Entry& e = sensors.lookupEntry(name);
+        if (!e.isDict())
+        {
+            throwKeywordError
+            (
+                e.where(), name,
+                "a sensor of '" + setName + "' is a dictionary: " + name
+              + " { location (x y z); }"
+            );
+        }
+        names.push_back(name);
+        locations.push_back(sensorLocation(e.dict(), setName, tank, checkZ));
+    }
+    if (names.empty())
+    {
+        throw FoamIOError(sensors.where(), "'" + setName + "' has no sensors");
+    }
+}
+
+ProbeSet readProbeSet(const Dictionary& d, const std::string& name, const TankGeometry& tank)
+{
+    ProbeSet set;
+    set.name = name;
+    set.fields = d.getOrDefault<std::vector<std::string>>("fields", set.fields);
+    if (set.fields.empty())
+    {
+        throwKeywordError(d.lookupEntry("fields").where(), "fields", "no fields in '" + name + "'");
+    }
+    set.sensorDiameter = d.getOrDefault<double>("sensorDiameter", 0);
+    if (set.sensorDiameter < 0)
+    {
+        throwKeywordError
+        (
+            d.lookupEntry("sensorDiameter").where(), "sensorDiameter",
+            "must not be negative in '" + name + "'"
+        );
+    }
+    readSensors(d.subDict("sensors"), name, tank, true, set.sensorNames, set.locations);
+    return set;
+}
+
+GaugeSet readGaugeSet(const Dictionary& d, const std::string& name, const TankGeometry& tank)
+{
+    GaugeSet set;
+    set.name = name;
+    const bool gauges = d.found("gauges");
+    if (gauges && d.found("sensors"))
+    {
+        throwKeywordError
+        (
+            d.lookupEntry("sensors").where(), "sensors",
+            "'" + name + "' gives both gauges and sensors"
+        );
+    }
+    readSensors
+    (
+        d.subDict(gauges ? "gauges" : "sensors"), name, tank, false,
+        set.gaugeNames, set.locations
+    );
+    return set;
+}
+
+} // namespace
+
+FunctionObjects readFunctionObjects(const Dictionary& controlDict, const TankGeometry& tank)
+{
+    FunctionObjects result;
+    const Dictionary* functions = controlDict.findDict("functions");
+    if (!functions)
+    {
+        if (controlDict.found("functions"))
+        {
+            controlDict.subDict("functions");  // throws: not a dictionary
+        }
+        return result;
+    }
+    for (const std::string& name : functions->keys())
+    {
+        const Dictionary* d = functions->findDict(name);
+        if (!d)
+        {
+            continue;  // OpenFOAM too ignores plain entries here
+        }
+        const std::string type = d->get<std::string>("type");
+        if (!d->getOrDefault<bool>("enabled", true))
+        {
+            result.skipped.push_back(name + " (" + type + ", disabled)");
+        }
+        else if (type == "tankProbes")
+        {
+            result.probes.push_back(readProbeSet(*d, name, tank));
+        }
+        else if (type == "tankWaveGauges")
+        {
+            result.gauges.push_back(readGaugeSet(*d, name, tank));
+        }
+        else
+        {
+            result.skipped.push_back(name + " (" + type + ")");
+        }
+    }
+    return result;
+}
+
+} // namespace mps

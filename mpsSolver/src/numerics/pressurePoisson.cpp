@@ -1,0 +1,277 @@
+// sloshingMPS: the pressure Poisson equation.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pressurePoisson.hpp"
+
+#include "kernel.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace mps
+{
+
+PressureSolverSettings PressureSolverSettings::from(const MpsNumerics& numerics)
+{
+    PressureSolverSettings s;
+    if (!(numerics.pressureTolerance > 0) || numerics.pressureMaxIter <= 0)
+    {
+        throw std::invalid_argument(
+            "mpsDict: pressureTolerance and pressureMaxIter must be positive");
+    }
+    s.tolerance = numerics.pressureTolerance;
+    s.maxIterations = numerics.pressureMaxIter;
+    if (numerics.pressurePreconditioner == "incompleteCholesky")
+    {
+        s.preconditioner = Preconditioner::incompleteCholesky;
+    }
+    else if (numerics.pressurePreconditioner == "diagonal")
+    {
+        s.preconditioner = Preconditioner::diagonal;
+    }
+    else
+    {
+        throw std::invalid_argument("mpsDict: pressurePreconditioner '"
+            + numerics.pressurePreconditioner
+            + "' is not one of incompleteCholesky, diagonal");
+    }
+    return s;
+}
+
+PressurePoisson::PressurePoisson(const PressureSolverSettings& settings)
+:
+    settings_(settings)
+{}
+
+void PressurePoisson::assemble(const Particles& particles, const NeighbourList& neighbours,
+                               const LaplacianModel& model, const PressureSource& source,
+                               const std::vector<double>& pOld)
+{
+    const std::size_t n = particles.size();
+    row_.assign(n, -1);
+    particle_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (inMask(pressureCarriers, particles.type[i]) && !particles.surface[i])
+        {
+            row_[i] = static_cast<std::int32_t>(particle_.size());
+            particle_.push_back(static_cast<std::int32_t>(i));
+        }
+    }
+    const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(particle_.size());
+    const double r2max = model.radius*model.radius;
+
+    // Calls f(j, W_ij) for the fluid and wall neighbours of particle i.
+    auto forCarriers = [&](std::size_t i, auto&& f)
+    {
+        for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k)
+        {
+            const std::size_t j = static_cast<std::size_t>(neighbours.neighbour(k));
+            if (!inMask(pressureCarriers, particles.type[j]))
+            {
+                continue;
+            }
+            const double dx = particles.x[j] - particles.x[i];
+            const double dy = particles.y[j] - particles.y[i];
+            const double dz = particles.z[j] - particles.z[i];
+            const double r2 = dx*dx + dy*dy + dz*dz;
+            if (r2 < r2max)
+            {
+                f(j, kernelWeight(std::sqrt(r2), model.radius));
+            }
+        }
+    };
+
+    // Row lengths first so that rows can be written in parallel.
+    A_.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+    std::vector<int> rowLength(static_cast<std::size_t>(m));
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t r = 0; r < m; ++r)
+    {
+        int count = 1;
+        forCarriers(static_cast<std::size_t>(particle_[r]), [&](std::size_t j, double)
+        {
+            count += row_[j] >= 0 ? 1 : 0;
+        });
+        rowLength[static_cast<std::size_t>(r)] = count;
+    }
+    int* outer = A_.outerIndexPtr();
+    outer[0] = 0;
+    for (std::ptrdiff_t r = 0; r < m; ++r)
+    {
+        outer[r + 1] = outer[r] + rowLength[static_cast<std::size_t>(r)];
+    }
+    A_.resizeNonZeros(outer[m]);
+    int* inner = A_.innerIndexPtr();
+    double* value = A_.valuePtr();
+
+    b_.resize(m);
+    x_.resize(m);
+    touchesDirichlet_.assign(static_cast<std::size_t>(m), 0);
+    const double c = model.coefficient;
+    const double rho = source.rho;
+    const double dt = source.deltaT;
+    const double gamma = source.sourceBlending;
+    const std::vector<double>& div = *source.divergence;
+    const std::vector<double>& nStar = *source.numberDensity;
+
+    #pragma omp parallel
+    {
+        std::vector<std::pair<int, double>> entries;
+        #pragma omp for schedule(static)
+        for (std::ptrdiff_t r = 0; r < m; ++r)
+        {
+            const std::size_t i = static_cast<std::size_t>(particle_[r]);
+            entries.clear();
+            double diagonal = 0;
+            bool dirichlet = false;
+            forCarriers(i, [&](std::size_t j, double w)
+            {
+                diagonal += w;
+                if (row_[j] >= 0)
+                {
+                    entries.emplace_back(row_[j], -c*w);
+                }
+                else
+                {
+                    dirichlet = dirichlet || w > 0;
+                }
+            });
+            entries.emplace_back(static_cast<int>(r), c*diagonal);
+            std::sort(entries.begin(), entries.end(),
+                      [](const auto& a, const auto& b) { return a.first < b.first; });
+            int at = outer[r];
+            for (const auto& [col, v] : entries)
+            {
+                inner[at] = col;
+                value[at] = v;
+                ++at;
+            }
+            touchesDirichlet_[static_cast<std::size_t>(r)] = dirichlet ? 1 : 0;
+
+            const double rhs = (1 - gamma)*rho/dt*div[i]
+                - gamma*rho/(dt*dt)*(nStar[i] - source.n0)/source.n0;
+            b_[r] = -rhs;
+            x_[r] = pOld[i];
+        }
+    }
+}
+
+std::size_t PressurePoisson::closeIsolatedClusters(double deltaT, const std::vector<double>& pOld)
+{
+    const Eigen::Index m = A_.rows();
+    // Breadth-first search from the rows next to a Dirichlet particle.
+    std::vector<std::uint8_t> reached(touchesDirichlet_);
+    std::vector<int> queue;
+    queue.reserve(static_cast<std::size_t>(m));
+    for (Eigen::Index r = 0; r < m; ++r)
+    {
+        if (reached[static_cast<std::size_t>(r)])
+        {
+            queue.push_back(static_cast<int>(r));
+        }
+    }
+    for (std::size_t q = 0; q < queue.size(); ++q)
+    {
+        for (Matrix::InnerIterator it(A_, queue[q]); it; ++it)
+        {
+            const int col = static_cast<int>(it.col());
+            if (!reached[static_cast<std::size_t>(col)])
+            {
+                reached[static_cast<std::size_t>(col)] = 1;
+                queue.push_back(col);
+            }
+        }
+    }
+    if (queue.size() == static_cast<std::size_t>(m))
+    {
+        return 0;
+    }
+    const double shift = 1.0/(settings_.soundSpeed*settings_.soundSpeed*deltaT*deltaT);
+    std::size_t closed = 0;
+    for (Eigen::Index r = 0; r < m; ++r)
+    {
+        if (reached[static_cast<std::size_t>(r)])
+        {
+            continue;
+        }
+        ++closed;
+        A_.coeffRef(r, r) += shift;
+        b_[r] += shift*pOld[static_cast<std::size_t>(particle_[static_cast<std::size_t>(r)])];
+    }
+    return closed;
+}
+
+PressureSolveReport PressurePoisson::solve(const Particles& particles,
+                                           const NeighbourList& neighbours,
+                                           const LaplacianModel& model,
+                                           const PressureSource& source,
+                                           std::vector<double>& p)
+{
+    if (!(source.deltaT > 0) || !source.divergence || !source.numberDensity)
+    {
+        throw std::invalid_argument("PressurePoisson: incomplete source");
+    }
+    p.resize(particles.size(), 0.0);
+    assemble(particles, neighbours, model, source, p);
+
+    PressureSolveReport report;
+    report.unknowns = static_cast<std::size_t>(A_.rows());
+    report.closedUnknowns = closeIsolatedClusters(source.deltaT, p);
+
+    const double bNorm = b_.norm();
+    if (report.unknowns > 0 && bNorm > 0)
+    {
+        report.initialResidual = (b_ - A_*x_).norm()/bNorm;
+        // cg.compute(A_) has been called
+        auto run = [&](auto& cg)
+        {
+            cg.setTolerance(settings_.tolerance);
+            cg.setMaxIterations(settings_.maxIterations);
+            Eigen::VectorXd x = cg.solveWithGuess(b_, x_);
+            report.iterations = static_cast<int>(cg.iterations());
+            report.finalResidual = cg.error();
+            report.converged = cg.info() == Eigen::Success;
+            x_ = std::move(x);
+        };
+        bool done = false;
+        if (settings_.preconditioner == PressureSolverSettings::Preconditioner::incompleteCholesky)
+        {
+            Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
+                Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>> cg;
+            cg.compute(A_);
+            // a failed factorisation falls back to the diagonal
+            if (cg.preconditioner().info() == Eigen::Success)
+            {
+                run(cg);
+                done = true;
+            }
+        }
+        if (!done)
+        {
+            Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
+                Eigen::DiagonalPreconditioner<double>> cg;
+            cg.compute(A_);
+            run(cg);
+        }
+    }
+    else
+    {
+        x_.setZero();
+    }
+
+    std::fill(p.begin(), p.end(), 0.0);
+    for (std::size_t r = 0; r < particle_.size(); ++r)
+    {
+        const double value = x_[static_cast<Eigen::Index>(r)];
+        p[static_cast<std::size_t>(particle_[r])] =
+            settings_.clampNegative ? std::max(0.0, value) : value;
+    }
+    return report;
+}
+
+} // namespace mps

@@ -1,0 +1,293 @@
+// sloshingMPS: the semi-implicit improved-MPS time step.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver.hpp"
+
+#include "collision.hpp"
+#include "surfaceDetection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace mps
+{
+
+namespace
+{
+
+void checkParticles(const Particles& p)
+{
+    const std::size_t n = p.size();
+    for (const auto* f : {&p.y, &p.z, &p.u, &p.v, &p.w, &p.p, &p.numberDensity, &p.x0, &p.y0, &p.z0})
+    {
+        if (f->size() != n)
+        {
+            throw std::invalid_argument("Solver: particle fields of different lengths");
+        }
+    }
+    if (p.type.size() != n || p.surface.size() != n)
+    {
+        throw std::invalid_argument("Solver: particle fields of different lengths");
+    }
+}
+
+} // namespace
+
+Solver::Solver(const CaseDescription& caseDescription, Particles particles)
+:
+    case_(caseDescription),
+    particles_(std::move(particles)),
+    reference_(latticeReference(caseDescription.tank.dimension,
+                                caseDescription.tank.particleSpacing,
+                                caseDescription.numerics.numberDensityRadius,
+                                caseDescription.numerics.laplacianRadius)),
+    gradientModel_(GradientModel::from(reference_)),
+    laplacianModel_(LaplacianModel::from(reference_)),
+    timeStepControl_(TimeStepControl::from(caseDescription, reference_.lambda)),
+    pressure_(PressureSolverSettings::from(caseDescription.numerics)),
+    time_(caseDescription.control.startTime),
+    deltaT_(caseDescription.control.deltaT)
+{
+    checkParticles(particles_);
+    if (!(case_.water.rho > 0) || case_.water.nu < 0)
+    {
+        throw std::invalid_argument("transportProperties: rho must be positive, nu not negative");
+    }
+    const MpsNumerics& num = case_.numerics;
+    if (!(num.sourceBlending >= 0 && num.sourceBlending <= 1))
+    {
+        throw std::invalid_argument("mpsDict: sourceBlending must lie in [0, 1]");
+    }
+    if (!(num.surfaceThreshold <= num.surfaceUpperThreshold))
+    {
+        throw std::invalid_argument("mpsDict: surfaceThreshold exceeds surfaceUpperThreshold");
+    }
+    // Twice the skin bounds the relative motion of a pair within a step.
+    const double l0 = reference_.spacing;
+    skin_ = std::clamp(2.5*case_.control.maxCo, 0.2, 1.0)*l0;
+    buildNeighbours();
+    updateSurface();
+}
+
+void Solver::setState(double time, double deltaT, long step)
+{
+    time_ = time;
+    deltaT_ = deltaT;
+    step_ = step;
+    if (wallMotion_)
+    {
+        moveWalls(time_);
+    }
+}
+
+void Solver::setWallMotion(WallMotion motion)
+{
+    wallMotion_ = std::move(motion);
+    if (wallMotion_)
+    {
+        moveWalls(time_);
+    }
+}
+
+void Solver::moveWalls(double t)
+{
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(particles_.size());
+    Particles& p = particles_;
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        if (p.type[i] == ParticleType::fluid)
+        {
+            continue;
+        }
+        const WallState s = wallMotion_(t, vec3{p.x0[i], p.y0[i], p.z0[i]});
+        p.x[i] = s.position[0];
+        p.y[i] = s.position[1];
+        p.z[i] = s.position[2];
+        p.u[i] = s.velocity[0];
+        p.v[i] = s.velocity[1];
+        p.w[i] = s.velocity[2];
+    }
+}
+
+void Solver::buildNeighbours()
+{
+    const double radius = std::max(reference_.numberDensityRadius, reference_.laplacianRadius) + skin_;
+    cells_.build(particles_, radius);
+    neighbours_.build(particles_, cells_, radius);
+    xBuilt_ = particles_.x;
+    yBuilt_ = particles_.y;
+    zBuilt_ = particles_.z;
+}
+
+double Solver::largestDisplacementSinceBuild() const
+{
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(particles_.size());
+    double d2 = 0;
+    #pragma omp parallel for schedule(static) reduction(max:d2)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        const double dx = particles_.x[i] - xBuilt_[i];
+        const double dy = particles_.y[i] - yBuilt_[i];
+        const double dz = particles_.z[i] - zBuilt_[i];
+        d2 = std::max(d2, dx*dx + dy*dy + dz*dz);
+    }
+    return std::sqrt(d2);
+}
+
+void Solver::updateSurface()
+{
+    numberDensity(particles_, neighbours_, reference_.numberDensityRadius, particles_.numberDensity);
+    detectSurface(particles_, neighbours_, reference_,
+                  SurfaceCriteria::from(reference_, case_.numerics),
+                  particles_.numberDensity, particles_.surface);
+}
+
+StepReport Solver::advance(double maxStep)
+{
+    Particles& p = particles_;
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
+    const double l0 = reference_.spacing;
+    diagnostics_ = StepDiagnostics{};
+
+    // 1. time step, from the velocities at the start of the step
+    double u2Max = 0, uSum = 0, uFluidMax = 0;
+    std::size_t nFluid = 0;
+    #pragma omp parallel for schedule(static) reduction(max:u2Max, uFluidMax) reduction(+:uSum, nFluid)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        const double u2 = p.u[i]*p.u[i] + p.v[i]*p.v[i] + p.w[i]*p.w[i];
+        u2Max = std::max(u2Max, u2);
+        if (p.type[i] == ParticleType::fluid)
+        {
+            const double speed = std::sqrt(u2);
+            uFluidMax = std::max(uFluidMax, speed);
+            uSum += speed;
+            ++nFluid;
+        }
+    }
+    const double previous = deltaT_;
+    const double dt = chooseDeltaT(timeStepControl_, std::sqrt(u2Max), previous, maxStep);
+
+    StepReport report{};
+    report.deltaT = dt;
+    report.courantMean = nFluid > 0 ? uSum/static_cast<double>(nFluid)*dt/l0 : 0;
+    report.courantMax = uFluidMax*dt/l0;
+
+    // 2. neighbours at r^n
+    buildNeighbours();
+
+    // 3. explicit viscosity and gravity
+    const double nu = case_.water.nu;
+    const vec3 g = case_.gravity;
+    velocityLaplacian(p, neighbours_, laplacianModel_, fluidOnly, allTypes, work_);
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        if (p.type[i] != ParticleType::fluid)
+        {
+            continue;
+        }
+        p.u[i] += dt*(nu*work_.x[i] + g[0]);
+        p.v[i] += dt*(nu*work_.y[i] + g[1]);
+        p.w[i] += dt*(nu*work_.z[i] + g[2]);
+        p.x[i] += dt*p.u[i];
+        p.y[i] += dt*p.v[i];
+        p.z[i] += dt*p.w[i];
+    }
+    if (case_.tank.dimension == 2)
+    {
+        // keep the plane exactly: no out-of-plane drift from round-off
+        #pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+        {
+            const std::size_t i = static_cast<std::size_t>(ii);
+            if (p.type[i] == ParticleType::fluid)
+            {
+                p.v[i] = 0;
+                p.y[i] = p.y0[i];
+            }
+        }
+    }
+    if (wallMotion_)
+    {
+        moveWalls(time_ + dt);
+    }
+
+    // 4. collisions
+    const CollisionModel collision{case_.numerics.collisionDistance*l0,
+                                   case_.numerics.collisionRestitution};
+    diagnostics_.collisions = collide(p, neighbours_, collision, dt);
+
+    // the list must still hold every pair within the largest radius
+    if (2.0*largestDisplacementSinceBuild() > skin_)
+    {
+        buildNeighbours();
+        diagnostics_.neighbourListRebuilt = true;
+    }
+    diagnostics_.neighbourPairs = neighbours_.pairs();
+
+    // 5. n* and free surface
+    updateSurface();
+    std::size_t surfaceCount = 0;
+    #pragma omp parallel for schedule(static) reduction(+:surfaceCount)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        surfaceCount += p.surface[static_cast<std::size_t>(ii)];
+    }
+    diagnostics_.surfaceParticles = surfaceCount;
+
+    // 6. pressure
+    velocityDivergence(p, neighbours_, gradientModel_, pressureCarriers, allTypes, divergence_);
+    PressureSource source;
+    source.rho = case_.water.rho;
+    source.deltaT = dt;
+    source.sourceBlending = case_.numerics.sourceBlending;
+    source.n0 = reference_.n0;
+    source.divergence = &divergence_;
+    source.numberDensity = &p.numberDensity;
+    diagnostics_.pressure = pressure_.solve(p, neighbours_, laplacianModel_, source, p.p);
+
+    // 7. correction; dummies carry no pressure and are left out of the gradient
+    pressureGradient(p, neighbours_, gradientModel_, p.p, fluidOnly, pressureCarriers, work_);
+    const double factor = dt/case_.water.rho;
+    const bool planar = case_.tank.dimension == 2;
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        if (p.type[i] != ParticleType::fluid)
+        {
+            continue;
+        }
+        const double du = -factor*work_.x[i];
+        const double dv = planar ? 0.0 : -factor*work_.y[i];
+        const double dw = -factor*work_.z[i];
+        p.u[i] += du;
+        p.v[i] += dv;
+        p.w[i] += dw;
+        p.x[i] += dt*du;
+        p.y[i] += dt*dv;
+        p.z[i] += dt*dw;
+    }
+
+    time_ += dt;
+    deltaT_ = dt;
+    ++step_;
+
+    report.step = step_;
+    report.time = time_;
+    report.pressureIterations = diagnostics_.pressure.iterations;
+    report.pressureInitialResidual = diagnostics_.pressure.initialResidual;
+    report.pressureFinalResidual = diagnostics_.pressure.finalResidual;
+    return report;
+}
+
+} // namespace mps

@@ -1,0 +1,121 @@
+// sloshingMPS: the semi-implicit improved-MPS time step.
+//
+// One step from t to t + dt (paper, section "Improved MPS method"):
+//   1. dt from the Courant limit (see timeStep.hpp);
+//   2. neighbour list at r^n, with a skin so that it serves the whole step;
+//   3. explicit viscosity and gravity: u* = u + dt (nu lap u + g),
+//      r* = r + dt u* (fluid); walls and dummies move to their place at
+//      t + dt (at rest unless a wall motion is set);
+//   4. collisions at r* (collision.hpp);
+//   5. number density n* and free surface at r*;
+//   6. pressure Poisson equation (8) at r*, warm-started from p^n;
+//   7. correction u = u* - dt/rho grad p, r = r* + dt (u - u*), i.e. the
+//      position is advanced with the corrected velocity, r^n + dt u^{n+1}
+//      up to the collision shift.
+// Wall and dummy velocities come from the wall motion and are used by the
+// viscous term, the divergence and the collisions.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "caseDescription.hpp"
+#include "latticeReference.hpp"
+#include "neighbourSearch.hpp"
+#include "operators.hpp"
+#include "particles.hpp"
+#include "pressurePoisson.hpp"
+#include "timeStep.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace mps
+{
+
+struct StepReport
+{
+    long step;
+    double time, deltaT, courantMean, courantMax;
+    int pressureIterations;
+    double pressureInitialResidual, pressureFinalResidual;
+};
+
+// What a step did beyond StepReport, for diagnostics and tests.
+struct StepDiagnostics
+{
+    std::size_t neighbourPairs = 0;
+    bool neighbourListRebuilt = false;  // the predictor outran the skin
+    std::size_t collisions = 0;
+    std::size_t surfaceParticles = 0;
+    PressureSolveReport pressure;
+};
+
+// Lab-frame position and velocity at time t of the wall point built at x0.
+struct WallState
+{
+    vec3 position;
+    vec3 velocity;
+};
+using WallMotion = std::function<WallState(double t, const vec3& builtPosition)>;
+
+class Solver
+{
+public:
+    // Particles as generated (generateParticles) or read back from a
+    // snapshot; time starts at control.startTime, step 0, deltaT at
+    // control.deltaT. Computes n and the free surface of the initial state.
+    // Throws std::invalid_argument on inconsistent input.
+    Solver(const CaseDescription& caseDescription, Particles particles);
+
+    const Particles& particles() const { return particles_; }
+    double time() const { return time_; }
+    long step() const { return step_; }
+    // The last step's dt (before the first step: the one it grows from).
+    double deltaT() const { return deltaT_; }
+
+    // One time step, of at most maxStep (> 0), so that a caller can land on
+    // write times.
+    StepReport advance(double maxStep);
+
+    // Resume: the time and step count of a snapshot, and the dt of the step
+    // that led to it (the next step grows from it).
+    void setState(double time, double deltaT, long step);
+
+    // Moves wall and dummy particles; the callable is invoked concurrently
+    // from several threads and must be safe for that. Places them at time()
+    // at once. An empty function keeps them where they are, at rest.
+    void setWallMotion(WallMotion motion);
+
+    const LatticeReference& reference() const { return reference_; }
+    const StepDiagnostics& diagnostics() const { return diagnostics_; }
+
+private:
+    void buildNeighbours();
+    double largestDisplacementSinceBuild() const;
+    void moveWalls(double t);
+    void updateSurface();
+
+    CaseDescription case_;
+    Particles particles_;
+    LatticeReference reference_;
+    GradientModel gradientModel_;
+    LaplacianModel laplacianModel_;
+    TimeStepControl timeStepControl_;
+    PressurePoisson pressure_;
+    WallMotion wallMotion_;
+
+    double time_ = 0;
+    double deltaT_ = 0;
+    long step_ = 0;
+    double skin_ = 0;
+
+    CellList cells_;
+    NeighbourList neighbours_;
+    std::vector<double> xBuilt_, yBuilt_, zBuilt_;
+    VectorField work_;
+    std::vector<double> divergence_;
+    StepDiagnostics diagnostics_;
+};
+
+} // namespace mps

@@ -1,0 +1,64 @@
+// sloshingMPS: the choice of the time step.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "timeStep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mps
+{
+
+TimeStepControl TimeStepControl::from(const CaseDescription& caseDescription, double lambda)
+{
+    const Control& c = caseDescription.control;
+    TimeStepControl t;
+    t.adjustTimeStep = c.adjustTimeStep;
+    t.fixedDeltaT = c.deltaT;
+    t.maxCo = c.maxCo;
+    t.maxDeltaT = c.maxDeltaT > 0 ? c.maxDeltaT : 1e300;
+    t.spacing = caseDescription.tank.particleSpacing;
+    const vec3& g = caseDescription.gravity;
+    t.gravity = std::sqrt(g[0]*g[0] + g[1]*g[1] + g[2]*g[2]);
+    const double nu = caseDescription.water.nu;
+    t.viscousLimit = nu > 0 ? lambda/(4.0*caseDescription.tank.dimension*nu) : 1e300;
+    if (!t.adjustTimeStep && !(t.fixedDeltaT > 0))
+    {
+        throw std::invalid_argument("controlDict: deltaT must be positive");
+    }
+    if (t.adjustTimeStep && !(t.maxCo > 0))
+    {
+        throw std::invalid_argument("controlDict: maxCo must be positive");
+    }
+    return t;
+}
+
+double chooseDeltaT(const TimeStepControl& control, double uMax, double previousDeltaT,
+                    double maxStep)
+{
+    if (!(maxStep > 0))
+    {
+        throw std::invalid_argument("chooseDeltaT: maxStep must be positive");
+    }
+    if (!control.adjustTimeStep)
+    {
+        return std::min(control.fixedDeltaT, maxStep);
+    }
+    // positive root of |g| dt^2 + uMax dt - maxCo l0 = 0, in a form that
+    // does not cancel
+    const double travel = control.maxCo*control.spacing;
+    const double discriminant = std::sqrt(uMax*uMax + 4.0*control.gravity*travel);
+    const double denominator = uMax + discriminant;
+    double dt = denominator > 0 ? 2.0*travel/denominator
+                                : std::numeric_limits<double>::infinity();
+    dt = std::min({dt, control.maxDeltaT, control.viscousLimit, maxStep});
+    if (previousDeltaT > 0)
+    {
+        dt = std::min(dt, control.maxGrowth*previousDeltaT);
+    }
+    return dt;
+}
+
+} // namespace mps

@@ -1,0 +1,37 @@
+// sloshingMPS: the choice of the time step.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "caseDescription.hpp"
+
+namespace mps
+{
+
+struct TimeStepControl
+{
+    bool adjustTimeStep = true;
+    double fixedDeltaT = 0;     // controlDict deltaT: the step when not adjusting,
+                                // the first step when adjusting
+    double maxCo = 0.2;
+    double maxDeltaT = 1e300;
+    double spacing = 0;         // l0
+    double gravity = 9.81;      // |g|
+    double viscousLimit = 1e300;
+    double maxGrowth = 1.2;     // dt_new <= maxGrowth dt_old, as OpenFOAM's maxDeltaFactor
+
+    // viscousLimit = lambda/(4 D nu): half the forward-Euler stability bound
+    // of the explicit viscous step, whose discrete Laplacian has spectral
+    // radius at most 4D/lambda.
+    static TimeStepControl from(const CaseDescription& caseDescription, double lambda);
+};
+
+// Fixed: min(deltaT, maxStep). Adjustable: the largest dt <= maxDeltaT,
+// maxStep, the viscous limit and maxGrowth times previousDeltaT (when > 0)
+// such that a particle starting at uMax and accelerated by gravity over the
+// step moves at most maxCo l0:  (uMax + |g| dt) dt <= maxCo l0. The gravity
+// term bounds the first step of a fluid at rest.
+double chooseDeltaT(const TimeStepControl& control, double uMax, double previousDeltaT,
+                    double maxStep);
+
+} // namespace mps

@@ -1,0 +1,15 @@
+# Unit tests of the MPS numerics.
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_executable(test_numerics
+    testSupport.cpp
+    kernelAndReferenceTest.cpp
+    neighbourSearchTest.cpp
+    operatorsTest.cpp
+    surfaceDetectionTest.cpp
+    particleGenerationTest.cpp
+    pressurePoissonTest.cpp
+    solverTest.cpp
+)
+target_link_libraries(test_numerics PRIVATE mpsNumerics GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(test_numerics DISCOVERY_TIMEOUT 60)
