@@ -132,8 +132,10 @@ public:
     {
         const std::size_t n = x_.size();
         // Interval i with x_i <= t < x_i+1, clamped to the end pieces.
-        std::size_t i =
-            std::upper_bound(x_.begin(), x_.end(), t) - x_.begin();
+        std::size_t i = static_cast<std::size_t>
+        (
+            std::upper_bound(x_.begin(), x_.end(), t) - x_.begin()
+        );
         i = (i == 0) ? 0 : i - 1;
         if (i > n - 2) i = n - 2;
 

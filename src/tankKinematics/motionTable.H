@@ -46,7 +46,7 @@ public:
 struct MotionTable
 {
     // Column order of a row after the time.
-    enum Column { dx = 0, dy, dz, roll, pitch, yaw, nColumns };
+    enum Column : std::size_t { dx = 0, dy, dz, roll, pitch, yaw, nColumns };
 
     std::vector<double> time;
     std::array<std::vector<double>, nColumns> values;   // m and degrees
@@ -58,7 +58,7 @@ struct MotionTable
     void append(const double t, const std::array<double, nColumns>& row, int ln)
     {
         time.push_back(t);
-        for (int c = 0; c < nColumns; ++c)
+        for (std::size_t c = 0; c < nColumns; ++c)
         {
             values[c].push_back(row[c]);
         }

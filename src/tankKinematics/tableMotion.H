@@ -28,6 +28,7 @@
 #include "motionTable.H"
 
 #include <array>
+#include <cstddef>
 
 namespace tankKinematics
 {
@@ -39,7 +40,7 @@ class TableMotion
     Tensor Q0T_;            // Q(0)^T
     Vector d0_;             // d(0)
 
-    Signal column(const int c, const double t) const
+    Signal column(const std::size_t c, const double t) const
     {
         return spline_[c](t);
     }
@@ -81,7 +82,7 @@ public:
     :
         table_(table)
     {
-        for (int c = 0; c < MotionTable::nColumns; ++c)
+        for (std::size_t c = 0; c < MotionTable::nColumns; ++c)
         {
             spline_[c] = CubicSpline(table_.time, table_.values[c]);
         }

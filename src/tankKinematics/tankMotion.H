@@ -13,7 +13,7 @@
 //   compose in listed order, the first listed applied first, the table
 //   rotation last:  R = R_table R_n ... R_2 R_1.
 // - Angular velocity and acceleration of the composition are exact:
-//   omega = sum_k (R_n ... R_k+1) theta_k' a_k (plus the table's), and
+//   omega = w_table + R_table sum_k (R_n ... R_k+1) theta_k' a_k, and
 //   omegaDot its time derivative (angularMotion.H, compose).
 //
 // SPDX-License-Identifier: GPL-3.0-or-later

@@ -233,12 +233,12 @@ def cmd_impacts(args) -> int:
     head = ["cycle", "start [s]", "t_peak [s]", "peak [Pa]", "first [Pa]",
             "t_first [s]", "second [Pa]", "t_second [s]", "rise [s]",
             "duration [s]", "impulse [Pa s]"]
-    print(f"{head[0]:>5}" + "".join(f"{h:>14}" for h in head[1:]))
+    print(f"{head[0]:>5}" + "".join(f"{h:>16}" for h in head[1:]))
     for i in impacts:
         cells = [i.start, i.peak_time, i.peak, i.first_peak, i.first_time,
                  i.second_peak, i.second_time, i.rise_time, i.duration,
                  i.impulse]
-        print(f"{i.cycle:>5}" + "".join(_fmt(c, width=14) for c in cells))
+        print(f"{i.cycle:>5}" + "".join(_fmt(c, width=16) for c in cells))
     print(f"summary over {summary.n_cycles} cycles "
           f"(skipped: cycles < {args.skip_cycles}):")
     print(f"  peak         mean {_fmt(summary.peak_mean)} Pa   max "
@@ -276,15 +276,19 @@ def cmd_spectrum(args) -> int:
     for k, inp in enumerate(args.inputs):
         series = load_series(inp, args.probes, args.field,
                              args.tolerate_partial)
-        v, name = select_signal(series, args.sensor, args.component)
-        t, v = _window(series.times, v, args.tmin, args.tmax)
-        spec = amplitude_spectrum(t, v, window=args.window)
-        f = dominant_frequency(spec, fmin=args.fmin, fmax=args.fmax)
-        label = labels[k] if k < len(labels) else f"{Path(inp).name} {name}"
-        items.append((spec, label))
-        print(f"{inp}: {name}: dominant frequency {f:.6g} Hz (resolution "
-              f"{spec.resolution:.3g} Hz, {spec.n} samples"
-              f"{', resampled' if spec.resampled else ''})")
+        sensors = args.sensor or list(series.names)
+        for s in sensors:
+            v, name = select_signal(series, s, args.component)
+            t, v = _window(series.times, v, args.tmin, args.tmax)
+            spec = amplitude_spectrum(t, v, window=args.window)
+            f = dominant_frequency(spec, fmin=args.fmin, fmax=args.fmax)
+            base = labels[k] if k < len(labels) else Path(inp).name
+            label = base if len(sensors) == 1 and k < len(labels) \
+                else f"{base} {name}"
+            items.append((spec, label))
+            print(f"{inp}: {name}: dominant frequency {f:.6g} Hz "
+                  f"(resolution {spec.resolution:.3g} Hz, {spec.n} samples"
+                  f"{', resampled' if spec.resampled else ''})")
     marks = []
     for m in args.mark or []:
         value, _, text = m.partition(":")
@@ -314,10 +318,14 @@ def cmd_log(args) -> int:
         a = a[np.isfinite(a)]
         return a.max() if a.size else math.nan
 
+    def mean(a):
+        a = a[np.isfinite(a)]
+        return a.mean() if a.size else math.nan
+
     print(f"{args.logfile}: {len(log)} time steps, t = {log.times[0]:g} .. "
           f"{log.times[-1]:g} s")
-    print(f"  Courant max {top(log.courant_max):.4g}, mean of step means "
-          f"{np.nanmean(log.courant_mean) if np.any(np.isfinite(log.courant_mean)) else math.nan:.4g}")
+    print(f"  Courant number: max {top(log.courant_max):.4g}, mean over "
+          f"steps {mean(log.courant_mean):.4g}")
     print(f"  execution time {last(log.execution_time):g} s, clock time "
           f"{last(log.clock_time):g} s")
     for name, res in log.residuals.items():
@@ -438,7 +446,7 @@ def build_parser() -> argparse.ArgumentParser:
                        "frequencies")
     p.add_argument("inputs", nargs="+", metavar="INPUT",
                    help="sensor or gauge file, or case directory")
-    _add_input_options(p)
+    _add_input_options(p, sensor_many=True)
     p.add_argument("--window", default="hann", choices=["hann", "none"],
                    help="window (default hann)")
     p.add_argument("--tmin", type=float, help="skip the samples before")

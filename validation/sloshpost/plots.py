@@ -39,8 +39,8 @@ def _figure(nrows: int = 1, height: float = 4.0):
     fig = Figure(figsize=(8.0, height * nrows if nrows > 1 else height),
                  layout="constrained")
     FigureCanvasAgg(fig)
-    axes = [fig.add_subplot(nrows, 1, i + 1) for i in range(nrows)]
-    return fig, axes
+    axes = fig.subplots(nrows, 1, sharex=True, squeeze=False)[:, 0]
+    return fig, list(axes)
 
 
 def _finish(fig: Figure, output: Optional[PathLike]) -> Figure:

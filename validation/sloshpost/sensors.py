@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 import re
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional, Sequence, Union
@@ -299,16 +300,52 @@ def read_probes_file(path: PathLike, allow_empty: bool = False,
 
     header = _parse_header(lines, path)
     k = len(header.names)
-    times = []
-    rows = []
-    kind = None      # "scalar" or "vector"
-    ncomp = None
+    data = lines[header.data_start:]
+    table = _fast_scalar_table(data, k)
+    if table is not None:
+        times, values = table[:, 0].copy(), table[:, 1:].copy()
+    else:
+        times, values = _parse_rows(lines, header, k, path,
+                                    drop_partial_last_line)
+    if times.size == 0 and not allow_empty:
+        raise SensorFileError(path, max(header.header_end, 1),
+                              "no data rows after the header")
+    return Series(times=times, values=values,
+                  names=list(header.names), locations=header.locations,
+                  source=path, files=(path,) if times.size else (),
+                  field=path.name)
+
+
+def _fast_scalar_table(data: Sequence[str], k: int) -> Optional[np.ndarray]:
+    """The common case, a well-formed file of scalar rows, read by numpy's
+    parser; None whenever anything looks unusual, so that the line-by-line
+    parser can check the file and name the offending line."""
+    text = "\n".join(data)
+    if not text.strip() or not text.isascii() or any(
+            c in text for c in "_#()"):
+        return None
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            table = np.loadtxt(data, dtype=float, comments=None, ndmin=2)
+    except ValueError:
+        return None
+    if table.ndim != 2 or table.shape[0] == 0 or table.shape[1] != k + 1:
+        return None
+    return table
+
+
+def _parse_rows(lines, header, k, path, drop_partial_last_line):
+    """Line-by-line parser of the data rows, with checks."""
     last_data = None
     for i in range(len(lines) - 1, header.data_start - 1, -1):
         if lines[i].strip():
             last_data = i + 1
             break
-
+    times = []
+    rows = []
+    kind = None      # "scalar" or "vector"
+    ncomp = None
     for lineno in range(header.data_start + 1, len(lines) + 1):
         line = lines[lineno - 1].strip()
         if not line:
@@ -317,7 +354,7 @@ def read_probes_file(path: PathLike, allow_empty: bool = False,
             if line.startswith("#"):
                 raise SensorFileError(path, lineno,
                                       "comment line inside the data")
-            if "_" in line:
+            if "_" in line or not line.isascii():
                 raise SensorFileError(path, lineno,
                                       f"non-numeric value in '{line}'")
             this_kind = "vector" if "(" in line else "scalar"
@@ -345,19 +382,9 @@ def read_probes_file(path: PathLike, allow_empty: bool = False,
         kind = this_kind
         times.append(t)
         rows.append(row)
-
     if not times:
-        if not allow_empty:
-            raise SensorFileError(path, max(header.header_end, 1),
-                                  "no data rows after the header")
-        shape = (0, k)
-        values = np.zeros(shape)
-    else:
-        values = np.asarray(rows, dtype=float)
-    return Series(times=np.asarray(times, dtype=float), values=values,
-                  names=list(header.names), locations=header.locations,
-                  source=path, files=(path,) if times else (),
-                  field=path.name)
+        return np.zeros(0), np.zeros((0, k))
+    return np.asarray(times, dtype=float), np.asarray(rows, dtype=float)
 
 
 # --------------------------------------------------------------------------

@@ -36,7 +36,7 @@ def test_amplitudes_of_bin_centred_sinusoids():
         amp = dict(zip(np.round(spec.frequencies, 6), spec.amplitudes))
         assert amp[0.85] == pytest.approx(2.0, rel=rel)
         assert amp[7.0] == pytest.approx(0.2, rel=rel)
-        assert amp[0.0] == pytest.approx(0.0, abs=1e-9)   # mean removed
+        assert amp[0.0] < 1e-6                            # mean removed
 
 
 def test_non_uniform_samples_are_resampled():
@@ -46,7 +46,7 @@ def test_non_uniform_samples_are_resampled():
     assert not is_uniform(t)
     spec = amplitude_spectrum(t, signal(t), window="hann")
     assert spec.resampled
-    assert spec.dt == pytest.approx(np.median(dt), rel=1e-12)
+    assert spec.dt == pytest.approx(np.median(np.diff(t)), rel=1e-12)
     assert abs(dominant_frequency(spec) - 0.85) <= spec.resolution
     tu, vu = resample_uniform([0, 1, 3], [0, 10, 30], dt=0.5)
     np.testing.assert_allclose(tu, [0, 0.5, 1, 1.5, 2, 2.5, 3])

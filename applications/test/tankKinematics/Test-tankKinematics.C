@@ -221,10 +221,12 @@ class SourceError
 {
 public:
     std::string key;
+    std::string message;        // as passed by the factory
     SourceError(const std::string& k, const std::string& msg)
     :
         std::runtime_error(k + ": " + msg),
-        key(k)
+        key(k),
+        message(msg)
     {}
 };
 
@@ -1129,10 +1131,11 @@ TEST(TableMotion, OffsetTableIsTakenRelativeToItsStartPose)
         [&d0, &a0](double t)
         {
             std::vector<double> r(6);
-            for (int k = 0; k < 3; ++k)
+            for (std::size_t k = 0; k < 3; ++k)
             {
-                r[k] = d0[k] + 0.01*(k + 1)*t + 0.003*t*t*t;
-                r[3 + k] = a0[k] + 2*(k + 1)*t - 0.5*t*t;
+                const double n = static_cast<double>(k + 1);
+                r[k] = d0[k] + 0.01*n*t + 0.003*t*t*t;
+                r[3 + k] = a0[k] + 2*n*t - 0.5*t*t;
             }
             return r;
         };
@@ -1465,8 +1468,11 @@ TEST_P(BadCoefficients, RaiseErrorNamingTheKeyword)
     catch (const SourceError& e)
     {
         EXPECT_EQ(e.key, c.key) << e.what();
-        EXPECT_NE(std::string(e.what()).find(c.mustContain), std::string::npos)
-            << e.what();
+        // The factory's own message names the keyword, whatever the adapter
+        // adds to it.
+        const std::string keyword(c.key.substr(c.key.rfind('.') + 1));
+        EXPECT_NE(e.message.find(keyword), std::string::npos) << e.what();
+        EXPECT_NE(e.message.find(c.mustContain), std::string::npos) << e.what();
     }
 }
 

@@ -7,6 +7,7 @@ add_library(mpsIO STATIC
     foamDictionary.cpp
     functionObjectReader.cpp
     caseReader.cpp
+    motionReader.cpp
     timeName.cpp
     writeSchedule.cpp
     sensorSampling.cpp

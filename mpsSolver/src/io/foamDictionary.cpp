@@ -1071,6 +1071,33 @@ std::vector<vec3> entryValue<std::vector<vec3>>(const Entry& e)
     return values;
 }
 
+namespace
+{
+
+std::vector<double> dimensionExponents(const Entry& e, const ValueNode& bracket)
+{
+    std::vector<double> exponents;
+    for (const ValueNode& item : bracket.items)
+    {
+        if (!isNumber(item))
+        {
+            throwKeywordError
+            (
+                e.where(), e.keyword(),
+                "only numeric dimension sets such as [0 2 -1 0 0 0 0] are supported"
+            );
+        }
+        exponents.push_back(item.atom.number);
+    }
+    if (exponents.size() != 5 && exponents.size() != 7)
+    {
+        throwKeywordError(e.where(), e.keyword(), "a dimension set has 5 or 7 exponents");
+    }
+    return exponents;
+}
+
+} // namespace
+
 DimensionedScalar Dictionary::getDimensioned(const std::string& key) const
 {
     const Entry& e = lookupEntry(key);
@@ -1084,22 +1111,7 @@ DimensionedScalar Dictionary::getDimensioned(const std::string& key) const
     }
     if (i < n.size() && n[i].kind == ValueNode::Kind::bracket)
     {
-        for (const ValueNode& item : n[i].items)
-        {
-            if (!isNumber(item))
-            {
-                throwKeywordError
-                (
-                    e.where(), key,
-                    "only numeric dimension sets such as [0 2 -1 0 0 0 0] are supported"
-                );
-            }
-            d.dimensions.push_back(item.atom.number);
-        }
-        if (d.dimensions.size() != 5 && d.dimensions.size() != 7)
-        {
-            throwKeywordError(e.where(), key, "a dimension set has 5 or 7 exponents");
-        }
+        d.dimensions = dimensionExponents(e, n[i]);
         ++i;
     }
     if (i + 1 != n.size() || !isNumber(n[i]))
@@ -1108,6 +1120,17 @@ DimensionedScalar Dictionary::getDimensioned(const std::string& key) const
     }
     d.value = n[i].atom.number;
     return d;
+}
+
+std::vector<double> Dictionary::getDimensionSet(const std::string& key) const
+{
+    const Entry& e = lookupEntry(key);
+    const std::vector<ValueNode> n = valueNodes(e, "a dimension set [...]");
+    if (n.size() != 1 || n[0].kind != ValueNode::Kind::bracket)
+    {
+        wrongValue(e, "a dimension set [...]");
+    }
+    return dimensionExponents(e, n[0]);
 }
 
 // -------------------------------------------------------- checkKnownKeys

@@ -115,6 +115,9 @@ public:
     // plain "1e-06", "[0 2 -1 0 0 0 0] 1e-06" or "nu [0 2 -1 0 0 0 0] 1e-06"
     DimensionedScalar getDimensioned(const std::string& key) const;
 
+    // "[0 1 -2 0 0 0 0]": the 5 or 7 exponents
+    std::vector<double> getDimensionSet(const std::string& key) const;
+
     // "'name' in file:line" or the file for the top level, for messages
     std::string describe() const;
 

@@ -7,6 +7,32 @@
 namespace mps
 {
 
+vec3 TankPlacement::toLab(const vec3& p0) const
+{
+    const vec3 r{p0[0] - centre[0], p0[1] - centre[1], p0[2] - centre[2]};
+    vec3 x;
+    for (int k = 0; k < 3; ++k)
+    {
+        const double rotated = R[k][0]*r[0] + R[k][1]*r[1] + R[k][2]*r[2];
+        x[k] = p0[k] + translation[k] + (rotated - r[k]);
+    }
+    return x;
+}
+
+vec3 TankPlacement::toTank(const vec3& x) const
+{
+    const vec3 y{x[0] - translation[0], x[1] - translation[1], x[2] - translation[2]};
+    const vec3 r{y[0] - centre[0], y[1] - centre[1], y[2] - centre[2]};
+    vec3 p0;
+    for (int k = 0; k < 3; ++k)
+    {
+        // R is a rotation: its inverse is its transpose
+        const double rotated = R[0][k]*r[0] + R[1][k]*r[1] + R[2][k]*r[2];
+        p0[k] = y[k] + (rotated - r[k]);
+    }
+    return p0;
+}
+
 double sensorKernel(double r, double re)
 {
     return r < re ? re/(0.85*r + 0.15*re) - 1 : 0;
@@ -45,7 +71,8 @@ double sampleElevation
     double y,
     double halfWidth,
     double stillLevel,
-    int dimension
+    int dimension,
+    const TankPlacement& placement
 )
 {
     double top = -std::numeric_limits<double>::infinity();
@@ -55,15 +82,16 @@ double sampleElevation
         {
             continue;
         }
-        if (std::fabs(particles.x[i] - x) > halfWidth)
+        const vec3 p = placement.toTank({particles.x[i], particles.y[i], particles.z[i]});
+        if (std::fabs(p[0] - x) > halfWidth)
         {
             continue;
         }
-        if (dimension == 3 && std::fabs(particles.y[i] - y) > halfWidth)
+        if (dimension == 3 && std::fabs(p[1] - y) > halfWidth)
         {
             continue;
         }
-        top = std::fmax(top, particles.z[i]);
+        top = std::fmax(top, p[2]);
     }
     return std::isfinite(top) ? top - stillLevel : -stillLevel;
 }

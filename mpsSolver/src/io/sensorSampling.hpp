@@ -9,21 +9,37 @@
 #include "caseDescription.hpp"
 #include "particles.hpp"
 
+#include <array>
+
 namespace mps
 {
+
+// The rigid placement of the tank at one instant (tankKinematics' State):
+// the tank-frame point p0 is at p0 + translation + R (p0 - centre) - (p0 - centre)
+// in the lab. The default is the tank at rest where it was built.
+struct TankPlacement
+{
+    std::array<vec3, 3> R{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // rows
+    vec3 centre{0, 0, 0};
+    vec3 translation{0, 0, 0};
+
+    vec3 toLab(const vec3& p0) const;
+    vec3 toTank(const vec3& x) const;
+};
 
 // The paper's kernel W(r) = re/(0.85 r + 0.15 re) - 1 for r < re, else 0
 double sensorKernel(double r, double re);
 
 // Kernel-weighted mean pressure of the fluid and wall particles within
-// radius of point (dummies carry no solved pressure); 0 when none is
+// radius of the lab point (dummies carry no solved pressure); 0 when none is
 // within the radius (a dry sensor).
 double samplePressure(const Particles& particles, const vec3& point, double radius);
 
-// Free-surface elevation above stillLevel at a vertical line through
-// (x, y): the highest fluid particle within halfWidth of the line (in x
-// only when the particles lie in one x-z plane, dimension 2), minus
-// stillLevel; -stillLevel when no fluid particle is there.
+// Free-surface elevation above stillLevel on the tank's vertical line
+// through the tank-frame (x, y): the highest fluid particle, in the tank
+// frame, within halfWidth of the line (in x only for dimension 2, where the
+// particles lie in one x-z plane), minus stillLevel; -stillLevel when the
+// line is dry.
 double sampleElevation
 (
     const Particles& particles,
@@ -31,7 +47,8 @@ double sampleElevation
     double y,
     double halfWidth,
     double stillLevel,
-    int dimension
+    int dimension,
+    const TankPlacement& placement = TankPlacement()
 );
 
 } // namespace mps

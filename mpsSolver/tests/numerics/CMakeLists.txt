@@ -6,6 +6,7 @@ add_executable(test_numerics
     neighbourSearchTest.cpp
     operatorsTest.cpp
     surfaceDetectionTest.cpp
+    collisionTest.cpp
     particleGenerationTest.cpp
     pressurePoissonTest.cpp
     solverTest.cpp

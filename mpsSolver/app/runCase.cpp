@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "runCase.hpp"
+
+#include "particleGeneration.hpp"
+#include "sensorSampling.hpp"
+#include "sensorWriter.hpp"
+#include "snapshotFile.hpp"
+#include "solver.hpp"
+#include "timeName.hpp"
+#include "writeSchedule.hpp"
+#include "xdmfIndex.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+namespace mps
+{
+
+namespace
+{
+
+TankPlacement placementAt(const tankKinematics::MotionLaw* motion, double t)
+{
+    TankPlacement placement;
+    if (!motion)
+    {
+        return placement;
+    }
+    const tankKinematics::State s = motion->state(t);
+    for (int i = 0; i < 3; ++i)
+    {
+        const tankKinematics::Vector row = s.R.row(i);
+        placement.R[static_cast<std::size_t>(i)] = {row.x, row.y, row.z};
+    }
+    placement.centre = {s.centre.x, s.centre.y, s.centre.z};
+    placement.translation = {s.translation.x, s.translation.y, s.translation.z};
+    return placement;
+}
+
+// Where the particles lie for a tank-frame sensor location: in 2D the
+// x-z plane at mid-breadth.
+vec3 inParticlePlane(const vec3& location, const TankGeometry& tank)
+{
+    return tank.dimension == 2 ? vec3{location[0], 0.5*tank.breadth, location[2]} : location;
+}
+
+// The output of one probe or gauge set
+struct SensorOutput
+{
+    std::vector<vec3> locations;   // tank frame, in the particle plane
+    std::optional<SensorFileWriter> pressure;
+    std::optional<SensorFileWriter> elevation;
+};
+
+class SensorOutputs
+{
+public:
+    SensorOutputs(const CaseDescription& c, double startTime, LogWriter& log)
+    :
+        case_(c)
+    {
+        for (const ProbeSet& set : c.probes)
+        {
+            SensorOutput out;
+            for (const vec3& l : set.locations)
+            {
+                out.locations.push_back(inParticlePlane(l, c.tank));
+            }
+            const std::string folder = newSensorFolder(c.caseDir, set.name, startTime);
+            for (const std::string& field : set.fields)
+            {
+                if (field == "p")
+                {
+                    out.pressure.emplace(folder, "p", set.sensorNames, set.locations);
+                }
+                else
+                {
+                    log.line("tankProbes " + set.name + ": field " + field + " is not sampled by sloshingMPS");
+                }
+            }
+            if (set.sensorDiameter > 0)
+            {
+                log.line("tankProbes " + set.name + ": sensorDiameter is a VOF area average; sloshingMPS uses its kernel average (sensorRadius)");
+            }
+            probes_.push_back(std::move(out));
+        }
+        for (const GaugeSet& set : c.gauges)
+        {
+            SensorOutput out;
+            out.locations = set.locations;
+            const std::string folder = newSensorFolder(c.caseDir, set.name, startTime);
+            out.elevation.emplace(folder, "elevation", set.gaugeNames, set.locations);
+            gauges_.push_back(std::move(out));
+        }
+    }
+
+    void write(const Particles& particles, double time, const TankPlacement& placement)
+    {
+        const double l0 = case_.tank.particleSpacing;
+        const double radius = case_.numerics.sensorRadius*l0;
+        for (SensorOutput& out : probes_)
+        {
+            if (!out.pressure)
+            {
+                continue;
+            }
+            std::vector<double> values;
+            for (const vec3& l : out.locations)
+            {
+                values.push_back(samplePressure(particles, placement.toLab(l), radius));
+            }
+            out.pressure->write(time, values);
+        }
+        for (SensorOutput& out : gauges_)
+        {
+            std::vector<double> values;
+            for (const vec3& l : out.locations)
+            {
+                values.push_back
+                (
+                    sampleElevation
+                    (
+                        particles, l[0], l[1], l0, case_.tank.fillDepth,
+                        case_.tank.dimension, placement
+                    )
+                );
+            }
+            out.elevation->write(time, values);
+        }
+    }
+
+private:
+    const CaseDescription& case_;
+    std::vector<SensorOutput> probes_;
+    std::vector<SensorOutput> gauges_;
+};
+
+class SnapshotOutput
+{
+public:
+    SnapshotOutput(const std::string& caseDir, double startTime)
+    :
+        folder_(createFolder(caseDir)),
+        index_(folder_, startTime)
+    {}
+
+    std::string write(const Solver& solver)
+    {
+        const std::string path = snapshotPath(folder_, solver.time());
+        writeSnapshot(path, solver.particles(), solver.time(), solver.deltaT(), solver.step());
+        index_.add(SnapshotInfo{path, solver.time(), solver.particles().size()});
+        return path;
+    }
+
+    static std::string folderOf(const std::string& caseDir)
+    {
+        return (std::filesystem::path(caseDir) / "mps").string();
+    }
+
+private:
+    static std::string createFolder(const std::string& caseDir)
+    {
+        const std::string folder = folderOf(caseDir);
+        std::filesystem::create_directories(folder);
+        return folder;
+    }
+
+    std::string folder_;
+    XdmfIndex index_;
+};
+
+double cpuSeconds()
+{
+    return static_cast<double>(std::clock())/CLOCKS_PER_SEC;
+}
+
+} // namespace
+
+void runCase
+(
+    const CaseDescription& description,
+    std::shared_ptr<const tankKinematics::MotionLaw> motion,
+    LogWriter& log
+)
+{
+    const auto wallStart = std::chrono::steady_clock::now();
+    const double cpuStart = cpuSeconds();
+
+    CaseDescription c = description;
+    std::optional<Snapshot> restart;
+    if (c.control.startFrom == "latestTime")
+    {
+        const std::vector<SnapshotInfo> snapshots = listSnapshots(SnapshotOutput::folderOf(c.caseDir));
+        if (!snapshots.empty())
+        {
+            restart = readSnapshot(snapshots.back().path);
+            log.line("Restarting from " + snapshots.back().path);
+            c.control.startTime = restart->time;
+        }
+    }
+    log.line("Create time\n");
+    if (c.control.startTime >= c.control.endTime)
+    {
+        log.line("Start time " + timeName(c.control.startTime) + " is not before endTime: nothing to do");
+        log.end();
+        return;
+    }
+
+    Particles particles = restart ? std::move(restart->particles) : generateParticles(c);
+    log.line("Particles: " + std::to_string(particles.size()));
+    Solver solver(c, std::move(particles));
+    if (restart)
+    {
+        solver.setState(restart->time, restart->deltaT, restart->step);
+    }
+    if (motion)
+    {
+        solver.setWallMotion
+        (
+            [motion](double t, const vec3& p0) -> WallState
+            {
+                const tankKinematics::State s = motion->state(t);
+                const tankKinematics::Vector q(p0[0], p0[1], p0[2]);
+                const tankKinematics::Vector x = s.transform(q);
+                const tankKinematics::Vector u = s.pointVelocity(q);
+                return WallState{{x.x, x.y, x.z}, {u.x, u.y, u.z}};
+            }
+        );
+        log.line("Tank motion: " + motion->type());
+    }
+
+    const double startTime = solver.time();
+    SensorOutputs sensors(c, startTime, log);
+    SnapshotOutput snapshots(c.caseDir, startTime);
+    sensors.write(solver.particles(), startTime, placementAt(motion.get(), startTime));
+    if (!restart)
+    {
+        log.line("Writing " + snapshots.write(solver));
+    }
+
+    WriteSchedule schedule(c.control, startTime);
+    const long firstStep = solver.step();
+    log.line("\nStarting time loop\n");
+    while (!schedule.finished(solver.time()))
+    {
+        const double limit = schedule.stepLimit(solver.time(), solver.deltaT());
+        const StepReport r = solver.advance(limit);
+        if (!(r.deltaT > 0))
+        {
+            throw std::runtime_error("the time step collapsed to " + std::to_string(r.deltaT) + " s");
+        }
+        log.timeStep(r.time, r.deltaT, r.courantMean, r.courantMax);
+        log.pressureSolve("PCG", r.pressureInitialResidual, r.pressureFinalResidual, r.pressureIterations);
+
+        sensors.write(solver.particles(), r.time, placementAt(motion.get(), r.time));
+        const bool writeTime = schedule.reached(r.time, r.deltaT, r.step - firstStep);
+        if (writeTime || schedule.finished(r.time))
+        {
+            log.line("Writing " + snapshots.write(solver));
+        }
+        const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wallStart;
+        log.executionTime(cpuSeconds() - cpuStart, wall.count());
+    }
+    log.end();
+}
+
+} // namespace mps

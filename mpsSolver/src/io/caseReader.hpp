@@ -1,0 +1,53 @@
+// sloshingMPS: an OpenFOAM case directory as a CaseDescription.
+//
+// Reads, and checks before any work is done:
+//   system/tankDict             the tank, fill and particle spacing
+//   constant/transportProperties  the first of `phases` (the liquid): nu, rho
+//   constant/g                  gravity, which must point along -z
+//   system/controlDict          times, writing, time-step control, functions
+//   system/mpsDict              MPS numerics (optional: defaults without it)
+//   constant/dynamicMeshDict    the motion law's name (optional: at rest);
+//                               its coefficients are checked too
+// Keywords not given take the defaults of caseDescription.hpp (so, unlike
+// interFoam, adjustTimeStep defaults to on and maxCo to 0.2). Every error
+// is a FoamIOError naming the file, line and keyword.
+//
+// system/mpsDict keywords (all optional, defaults in brackets; radii in
+// particle spacings):
+//   numberDensityRadius [2.1]   > 1    re of the number density and gradient
+//   laplacianRadius     [4.0]   > 1    re of the Laplacian
+//   sourceBlending      [0.01]  0..1   gamma of the mixed PPE source
+//   surfaceThreshold    [0.80]  0..1   n < beta1 n0: surface
+//   surfaceUpperThreshold [0.97]  beta1..1  n > beta2 n0: interior
+//   surfaceVectorRatio  [0.9]   > 0    |F| > ratio |F|0: surface
+//   collisionDistance   [0.5]   0..1   in particle spacings
+//   collisionRestitution [0.2]  0..1
+//   dummyLayers         [-1]           < 0: enough for laplacianRadius
+//   sensorRadius        [2.1]   > 0    kernel radius of a pressure sensor
+//   pressureTolerance   [1e-8]  0..1   relative residual of the pressure solve
+//   pressureMaxIter     [2000]  >= 1
+//   pressurePreconditioner [incompleteCholesky]  or diagonal
+// The last three may instead be given as
+//   pressureSolver { tolerance 1e-8; maxIter 2000; preconditioner diagonal; }
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "caseDescription.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mps
+{
+
+// What the reader leaves to the caller to report (once)
+struct CaseNotes
+{
+    std::vector<std::string> skippedFunctions;  // "name (type)": not sloshingMPS's
+    std::vector<std::string> messages;          // e.g. defaults used for a missing file
+};
+
+CaseDescription readCase(const std::string& caseDir, CaseNotes* notes = nullptr);
+
+} // namespace mps

@@ -1,0 +1,18 @@
+# Unit tests of the case reader and the writers.
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_executable(test_io
+    testFiles.cpp
+    foamTokenizerTest.cpp
+    foamEvalTest.cpp
+    foamDictionaryTest.cpp
+    caseReaderTest.cpp
+    motionReaderTest.cpp
+    writeScheduleTest.cpp
+    sensorSamplingTest.cpp
+    sensorWriterTest.cpp
+    snapshotTest.cpp
+    logWriterTest.cpp
+)
+target_link_libraries(test_io PRIVATE mpsIO GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(test_io DISCOVERY_TIMEOUT 60)

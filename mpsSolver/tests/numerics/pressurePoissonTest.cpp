@@ -1,0 +1,189 @@
+// Pressure Poisson equation (8): consistency with the Laplacian, hydrostatic
+// pressure after one step, closed clusters, preconditioners.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "operators.hpp"
+#include "particleGeneration.hpp"
+#include "pressurePoisson.hpp"
+#include "solver.hpp"
+#include "testSupport.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace mps
+{
+namespace
+{
+
+TEST(PressurePoisson, SolutionSatisfiesTheDiscreteLaplacian)
+{
+    // A block whose outer layer is Dirichlet; the solved pressure, put back
+    // into eq. (6) (dummies excluded, surface at 0), reproduces the
+    // right-hand side of eq. (8).
+    const double l0 = 0.005, rho = 1000, dt = 1e-3, gamma = 0.01;
+    const int n = 16;
+    Particles p = test::latticeBlock(2, l0, n, 1, n);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-0.05*l0, 0.05*l0), speed(-0.1, 0.1);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.x[i] += jitter(rng);
+        p.z[i] += jitter(rng);
+        p.u[i] = speed(rng);
+        p.w[i] = speed(rng);
+        const bool outer = p.x[i] < l0 || p.z[i] < l0 || p.x[i] > (n - 1)*l0 || p.z[i] > (n - 1)*l0;
+        p.surface[i] = outer ? 1 : 0;
+    }
+    const LatticeReference ref = latticeReference(2, l0, 2.1, 4.0);
+    const auto nb = test::neighbourhood(p, ref.laplacianRadius);
+    std::vector<double> density, div;
+    numberDensity(p, nb.list, ref.numberDensityRadius, density);
+    velocityDivergence(p, nb.list, GradientModel::from(ref), allTypes, allTypes, div);
+
+    PressureSolverSettings settings;
+    settings.tolerance = 1e-12;
+    PressurePoisson ppe(settings);
+    PressureSource source{rho, dt, gamma, ref.n0, &div, &density};
+    std::vector<double> pressure(p.size(), 0.0);
+    const LaplacianModel model = LaplacianModel::from(ref);
+    const PressureSolveReport report = ppe.solve(p, nb.list, model, source, pressure);
+    EXPECT_TRUE(report.converged);
+    EXPECT_EQ(report.closedUnknowns, 0u);
+    EXPECT_EQ(report.unknowns, std::size_t((n - 2)*(n - 2)));
+    EXPECT_LE(report.finalResidual, 1e-12);
+    EXPECT_GT(report.initialResidual, 0.99);  // from p = 0: |b|/|b|
+
+    std::vector<double> lap;
+    laplacian(p, nb.list, model, pressure, pressureCarriers, pressureCarriers, lap);
+    double scale = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        scale = std::max(scale, std::abs(rho/dt*div[i]));
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.surface[i])
+        {
+            EXPECT_EQ(pressure[i], 0.0);
+            continue;
+        }
+        const double rhs = (1 - gamma)*rho/dt*div[i] - gamma*rho/(dt*dt)*(density[i] - ref.n0)/ref.n0;
+        EXPECT_NEAR(lap[i], rhs, 1e-8*scale);
+    }
+
+    // warm start from the solution: nothing left to do
+    const PressureSolveReport again = ppe.solve(p, nb.list, model, source, pressure);
+    EXPECT_LE(again.initialResidual, 1e-11);
+    EXPECT_LE(again.iterations, 1);
+}
+
+CaseDescription column()
+{
+    // 2D column 20 x 40 particles, l0 = 2.5 mm, d = 0.1 m, fixed dt 1 ms
+    CaseDescription c = test::rectangularTank(2, 0.0025, 0.05, 0.05, 0.12, 0.1);
+    c.control.adjustTimeStep = false;
+    c.control.deltaT = 1e-3;
+    return c;
+}
+
+TEST(PressurePoisson, HydrostaticPressureAfterOneStepFromRest)
+{
+    // From rest with p = 0: u* = g dt everywhere in the fluid, 0 in the
+    // walls, so the source is the velocity jump at the bottom and the PPE
+    // returns the hydrostatic pressure at once. Free-surface particles are
+    // Dirichlet at their centres, l0/2 below the still-water level, so the
+    // solution is about rho g (h - l0/2): required within 5 % of rho g h for
+    // h >= d/2 (where the shift is at most 2.5 %).
+    const CaseDescription c = column();
+    Solver solver(c, generateParticles(c));
+    const StepReport r = solver.advance(1.0);
+    EXPECT_DOUBLE_EQ(r.deltaT, 1e-3);
+    EXPECT_LE(r.pressureFinalResidual, c.numerics.pressureTolerance);
+    EXPECT_TRUE(solver.diagnostics().pressure.converged);
+
+    const Particles& p = solver.particles();
+    const double rhoG = c.water.rho*9.81, d = c.tank.fillDepth;
+    int checked = 0;
+    double bottomSum = 0;
+    int bottomCount = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const double h = d - p.z0[i];
+        if (p.type[i] == ParticleType::fluid && h >= 0.5*d)
+        {
+            EXPECT_NEAR(p.p[i], rhoG*h, 0.05*rhoG*h) << "depth " << h << " x " << p.x[i];
+            ++checked;
+        }
+        if (p.type[i] == ParticleType::wall && p.z0[i] < 0 && p.x0[i] > 0 && p.x0[i] < c.tank.length)
+        {
+            bottomSum += p.p[i];
+            ++bottomCount;
+        }
+    }
+    EXPECT_EQ(checked, 20*20);
+    ASSERT_EQ(bottomCount, 20);
+    EXPECT_NEAR(bottomSum/bottomCount, rhoG*d, 0.05*rhoG*d);
+}
+
+TEST(PressurePoisson, PreconditionersGiveTheSamePressure)
+{
+    CaseDescription c = column();
+    c.numerics.pressureTolerance = 1e-10;
+    Solver ic(c, generateParticles(c));
+    c.numerics.pressurePreconditioner = "diagonal";
+    Solver diagonal(c, generateParticles(c));
+    const StepReport a = ic.advance(1.0);
+    const StepReport b = diagonal.advance(1.0);
+    EXPECT_LT(a.pressureIterations, b.pressureIterations);
+    const double scale = c.water.rho*9.81*c.tank.fillDepth;
+    for (std::size_t i = 0; i < ic.particles().size(); ++i)
+    {
+        EXPECT_NEAR(ic.particles().p[i], diagonal.particles().p[i], 1e-7*scale);
+    }
+}
+
+TEST(PressurePoisson, AFullClosedTankStaysSolvable)
+{
+    // No free surface anywhere: the weak compressibility of the closed
+    // cluster keeps the system definite; the pressure difference across the
+    // tank is still hydrostatic.
+    CaseDescription c = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.05, 0.05);
+    c.control.adjustTimeStep = false;
+    c.control.deltaT = 1e-3;
+    Solver solver(c, generateParticles(c));
+    solver.advance(1.0);
+    const PressureSolveReport& r = solver.diagnostics().pressure;
+    EXPECT_TRUE(r.converged);
+    EXPECT_GT(r.closedUnknowns, 0u);
+    const Particles& p = solver.particles();
+    double top = 0, bottom = 0;
+    int nTop = 0, nBottom = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        ASSERT_TRUE(std::isfinite(p.p[i]));
+        if (p.type[i] != ParticleType::fluid || p.x0[i] < 0.02 || p.x0[i] > 0.03)
+        {
+            continue;
+        }
+        if (p.z0[i] > 0.045) { top += p.p[i]; ++nTop; }
+        if (p.z0[i] < 0.005) { bottom += p.p[i]; ++nBottom; }
+    }
+    const double rhoG = c.water.rho*9.81;
+    EXPECT_NEAR(bottom/nBottom - top/nTop, rhoG*0.045, 0.1*rhoG*0.045);
+}
+
+TEST(PressurePoisson, RejectsAnUnknownPreconditioner)
+{
+    MpsNumerics numerics;
+    numerics.pressurePreconditioner = "multigrid";
+    EXPECT_THROW(PressureSolverSettings::from(numerics), std::invalid_argument);
+    numerics = MpsNumerics{};
+    numerics.pressureTolerance = 0;
+    EXPECT_THROW(PressureSolverSettings::from(numerics), std::invalid_argument);
+}
+
+} // namespace
+} // namespace mps

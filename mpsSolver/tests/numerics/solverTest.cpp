@@ -1,0 +1,180 @@
+// The time step: hydrostatic rest, time-step control, wall motion.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "particleGeneration.hpp"
+#include "solver.hpp"
+#include "testSupport.hpp"
+#include "timeStep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mps
+{
+namespace
+{
+
+TEST(TimeStep, CourantLimitIncludesGravityAndGrowsGently)
+{
+    TimeStepControl t;
+    t.maxCo = 0.2;
+    t.spacing = 0.005;
+    t.gravity = 9.81;
+    // at rest: |g| dt^2 = Co l0
+    EXPECT_NEAR(chooseDeltaT(t, 0.0, 0.0, 1.0), std::sqrt(0.2*0.005/9.81), 1e-15);
+    // fast flow: dt -> Co l0/u
+    EXPECT_NEAR(chooseDeltaT(t, 100.0, 0.0, 1.0), 0.2*0.005/100.0, 1e-9);
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 1e-4, 1.0), 1.2e-4);
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 0.0, 1e-5), 1e-5);
+    t.maxDeltaT = 2e-4;
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 0.0, 1.0), 2e-4);
+    t.adjustTimeStep = false;
+    t.fixedDeltaT = 5e-4;
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 1e3, 0.0, 1.0), 5e-4);
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 1e3, 0.0, 1e-4), 1e-4);
+    EXPECT_THROW(chooseDeltaT(t, 0.0, 0.0, 0.0), std::invalid_argument);
+}
+
+TEST(Solver, ReportsStepTimeAndCourant)
+{
+    CaseDescription c = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.06, 0.03);
+    c.control.adjustTimeStep = false;
+    c.control.deltaT = 2e-4;
+    c.control.startTime = 1.5;
+    Particles particles = generateParticles(c);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.type[i] == ParticleType::fluid)
+        {
+            particles.u[i] = 0.1;
+        }
+    }
+    Solver solver(c, particles);
+    EXPECT_DOUBLE_EQ(solver.time(), 1.5);
+    const StepReport a = solver.advance(1.0);
+    EXPECT_EQ(a.step, 1);
+    EXPECT_DOUBLE_EQ(a.deltaT, 2e-4);
+    EXPECT_NEAR(a.courantMax, 0.1*2e-4/0.005, 1e-12);
+    EXPECT_NEAR(a.courantMean, 0.1*2e-4/0.005, 1e-12);
+    const StepReport b = solver.advance(5e-5);
+    EXPECT_EQ(b.step, 2);
+    EXPECT_DOUBLE_EQ(b.deltaT, 5e-5);
+    EXPECT_DOUBLE_EQ(b.time, 1.5 + 2e-4 + 5e-5);
+    EXPECT_DOUBLE_EQ(solver.time(), b.time);
+
+    solver.setState(3.0, 1e-4, 40);
+    EXPECT_DOUBLE_EQ(solver.time(), 3.0);
+    EXPECT_DOUBLE_EQ(solver.deltaT(), 1e-4);
+    EXPECT_EQ(solver.step(), 40);
+    EXPECT_EQ(solver.advance(1.0).step, 41);
+}
+
+TEST(Solver, HydrostaticTankStaysAtRest)
+{
+    // 2D, 0.1 m of water at l0 = 5 mm (20 x 20 fluid particles) in a
+    // 0.1 x 0.15 m tank, adaptive dt (maxCo 0.2, maxDeltaT 1 ms), 0.3 s
+    // from rest with p = 0. Required: no particle lost or outside the tank,
+    // spurious velocities below 2 % of sqrt(g d), and the bottom-wall
+    // pressure averaged over the last 0.1 s within 5 % of rho g d.
+    const double d = 0.1, L = 0.1, H = 0.15;
+    const CaseDescription c = test::rectangularTank(2, 0.005, L, 0.05, H, d);
+    Solver solver(c, generateParticles(c));
+    const std::size_t n = solver.particles().size();
+    const double rhoG = c.water.rho*9.81;
+
+    double pressureSum = 0;
+    int samples = 0;
+    int maxIterations = 0;
+    while (solver.time() < 0.3 - 1e-12)
+    {
+        const StepReport r = solver.advance(0.3 - solver.time());
+        maxIterations = std::max(maxIterations, r.pressureIterations);
+        ASSERT_LE(r.pressureFinalResidual, c.numerics.pressureTolerance) << "step " << r.step;
+        if (solver.time() > 0.2)
+        {
+            const Particles& p = solver.particles();
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                if (p.type[i] == ParticleType::wall && p.z[i] < 0 && p.x[i] > 0 && p.x[i] < L)
+                {
+                    pressureSum += p.p[i];
+                    ++samples;
+                }
+            }
+        }
+    }
+    const Particles& p = solver.particles();
+    ASSERT_EQ(p.size(), n);
+    double uMax = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] != ParticleType::fluid)
+        {
+            continue;
+        }
+        EXPECT_GT(p.x[i], 0.0);
+        EXPECT_LT(p.x[i], L);
+        EXPECT_GT(p.z[i], 0.0);
+        EXPECT_LT(p.z[i], H);
+        uMax = std::max(uMax, std::hypot(p.u[i], p.w[i]));
+    }
+    EXPECT_LT(uMax, 0.02*std::sqrt(9.81*d));
+    ASSERT_GT(samples, 0);
+    EXPECT_NEAR(pressureSum/samples, rhoG*d, 0.05*rhoG*d);
+    RecordProperty("steps", static_cast<int>(solver.step()));
+    RecordProperty("maxPressureIterations", maxIterations);
+    RecordProperty("maxSpeed", std::to_string(uMax));
+}
+
+TEST(Solver, UniformTankTranslationChangesNothingRelative)
+{
+    // Galilean invariance through the wall-motion hook: a tank and its
+    // water moving at a constant velocity V evolve like the tank at rest,
+    // with u - V in place of u (fixed dt, so that both take the same steps).
+    CaseDescription c = test::rectangularTank(2, 0.005, 0.06, 0.05, 0.08, 0.05);
+    c.control.adjustTimeStep = false;
+    c.control.deltaT = 5e-4;
+    const double V = 0.2;
+    const Particles initial = generateParticles(c);
+
+    Solver still(c, initial);
+    Particles moving = initial;
+    for (std::size_t i = 0; i < moving.size(); ++i)
+    {
+        moving.u[i] = V;
+    }
+    Solver translated(c, moving);
+    translated.setWallMotion([V](double t, const vec3& x0)
+    {
+        return WallState{{x0[0] + V*t, x0[1], x0[2]}, {V, 0, 0}};
+    });
+    for (int s = 0; s < 40; ++s)
+    {
+        still.advance(1.0);
+        translated.advance(1.0);
+    }
+    const Particles& a = still.particles();
+    const Particles& b = translated.particles();
+    const double t = translated.time();
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        worst = std::max({worst, std::abs(b.u[i] - V - a.u[i]), std::abs(b.w[i] - a.w[i])});
+        EXPECT_NEAR(b.x[i] - V*t, a.x[i], 1e-9);
+        EXPECT_NEAR(b.z[i], a.z[i], 1e-9);
+    }
+    EXPECT_LT(worst, 1e-6);
+}
+
+TEST(Solver, RejectsInconsistentParticles)
+{
+    const CaseDescription c = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.06, 0.03);
+    Particles p = generateParticles(c);
+    p.p.pop_back();
+    EXPECT_THROW(Solver(c, p), std::invalid_argument);
+}
+
+} // namespace
+} // namespace mps
