@@ -239,8 +239,9 @@ def cmd_impacts(args) -> int:
                  i.second_peak, i.second_time, i.rise_time, i.duration,
                  i.impulse]
         print(f"{i.cycle:>5}" + "".join(_fmt(c, width=16) for c in cells))
-    print(f"summary over {summary.n_cycles} cycles "
-          f"(skipped: cycles < {args.skip_cycles}):")
+    skipped = f" (cycles before {args.skip_cycles} skipped)" \
+        if args.skip_cycles else ""
+    print(f"summary over {summary.n_cycles} cycles{skipped}:")
     print(f"  peak         mean {_fmt(summary.peak_mean)} Pa   max "
           f"{_fmt(summary.peak_max)} Pa   std {_fmt(summary.peak_std)} Pa")
     print(f"  first peak   mean {_fmt(summary.first_mean)} Pa   max "

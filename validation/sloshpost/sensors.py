@@ -97,7 +97,8 @@ class Series:
         return self.values.ndim == 3
 
     def index(self, sensor: Union[str, int]) -> int:
-        """Column index of ``sensor``: a name, or an integer index."""
+        """Column index of ``sensor``: a name, an int, or a string of digits
+        (read as an index when no column is named by a number)."""
         if isinstance(sensor, (int, np.integer)):
             i = int(sensor)
             if not -len(self.names) <= i < len(self.names):
@@ -107,7 +108,11 @@ class Series:
         name = str(sensor)
         if name in self.names:
             return self.names.index(name)
-        if re.fullmatch(r"\d+", name) and int(name) < len(self.names):
+        # "1" is a column index unless the columns are named by numbers
+        # (stock probes), where it can only be a name
+        numbered = any(re.fullmatch(r"\d+", n) for n in self.names)
+        if not numbered and re.fullmatch(r"\d+", name) \
+                and int(name) < len(self.names):
             return int(name)
         raise KeyError(f"{self.source}: no sensor '{name}' "
                        f"(sensors: {' '.join(self.names)})")

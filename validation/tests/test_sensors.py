@@ -23,6 +23,7 @@ def test_single_file_names_locations_values(tmp_path):
     np.testing.assert_array_equal(s.locations, np.array(LOCS, dtype=float))
     np.testing.assert_array_equal(s.column("P2"), values[:, 1])
     np.testing.assert_array_equal(s.column(0), values[:, 0])
+    np.testing.assert_array_equal(s.column("1"), values[:, 1])
     assert s.source == path and s.files == (path,) and s.field == "p"
     with pytest.raises(KeyError, match="P7"):
         s.column("P7")
@@ -118,6 +119,8 @@ def test_stock_openfoam_headers(tmp_path):
     np.testing.assert_array_equal(s.locations,
                                   [[0.1, 0.2, 0.3], [0.7, 0.8, 0.9]])
     np.testing.assert_array_equal(s.column("2"), [-3, -0.035])
+    with pytest.raises(KeyError):
+        s.column("1")                   # probe 1 was not found: no column
 
     b = tmp_path / "b"
     b.write_text(STOCK_OLD)
