@@ -1,0 +1,109 @@
+/*---------------------------------------------------------------------------*\
+    sloshing: VOF (OpenFOAM) and improved-MPS solvers for tank sloshing
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "planarReconstruct.H"
+#include "emptyPolyPatch.H"
+#include "extrapolatedCalculatedFvPatchFields.H"
+#include "fvcSurfaceIntegrate.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::tensorField>
+Foam::sloshing::fvc::emptyDirections(const fvMesh& mesh)
+{
+    tmp<tensorField> tnn(new tensorField(mesh.nCells(), Zero));
+    tensorField& nn = tnn.ref();
+
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<emptyPolyPatch>(pp))
+        {
+            const vectorField::subField areas(pp.faceAreas());
+            const labelUList& cells = pp.faceCells();
+
+            forAll(cells, facei)
+            {
+                // n n does not depend on the sign of n: front and back add
+                nn[cells[facei]] += (areas[facei]*areas[facei])/magSqr(areas[facei]);
+            }
+        }
+    }
+
+    for (tensor& t : nn)
+    {
+        const scalar trace = tr(t);
+        if (trace > 0)
+        {
+            t /= trace;
+        }
+    }
+
+    return tnn;
+}
+
+
+Foam::tmp<Foam::volVectorField>
+Foam::sloshing::fvc::reconstruct(const surfaceScalarField& ssf)
+{
+    const fvMesh& mesh = ssf.mesh();
+
+    if (mesh.nGeometricD() == 3)
+    {
+        return Foam::fvc::reconstruct(ssf);
+    }
+
+    const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
+
+    const tmp<volTensorField> tT(Foam::fvc::surfaceSum(SfHat*mesh.Sf()));
+    const tensorField& T = tT().primitiveField();
+
+    const tmp<volVectorField> tb(Foam::fvc::surfaceSum(SfHat*ssf));
+    const vectorField& b = tb().primitiveField();
+
+    const tmp<tensorField> tnn(emptyDirections(mesh));
+    const tensorField& nn = tnn();
+
+    tmp<volVectorField> trecon
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "volIntegrate(" + ssf.name() + ')',
+                ssf.instance(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensioned<vector>(ssf.dimensions()/dimArea, Zero),
+            extrapolatedCalculatedFvPatchField<vector>::typeName
+        )
+    );
+    vectorField& recon = trecon.ref().primitiveFieldRef();
+
+    forAll(recon, celli)
+    {
+        const scalar s = 0.5*tr(T[celli]);
+        const tensor Tplus(inv(T[celli] + s*nn[celli]) - nn[celli]/s);
+        recon[celli] = Tplus & b[celli];
+    }
+
+    trecon.ref().correctBoundaryConditions();
+
+    return trecon;
+}
+
+
+Foam::tmp<Foam::volVectorField>
+Foam::sloshing::fvc::reconstruct(const tmp<surfaceScalarField>& tssf)
+{
+    tmp<volVectorField> trecon(reconstruct(tssf()));
+    tssf.clear();
+    return trecon;
+}
+
+
+// ************************************************************************* //
