@@ -189,6 +189,11 @@ int main(int argc, char *argv[])
             }
         }
 
+        if (frame.tankFixed() && runTime.writeTime())
+        {
+            frame.labVelocity(U)().write();
+        }
+
         runTime.write();
 
         runTime.printExecutionTime(Info);

@@ -22,6 +22,11 @@ Usage
       - \par -tolerance \<m\>
         Exit with status 1 when any point is farther than this from the law
 
+      - \par -points \<list\>
+        Instead of checking the mesh, print the law's transformation of
+        these tank-frame points at each selected time, one line each:
+        "point (x0 y0 z0) -> (x y z)", with 15 significant digits
+
       - \par -time, -latestTime ...
         The usual time selection
 
@@ -54,6 +59,14 @@ int main(int argc, char *argv[])
         "Fail (exit 1) when a point is farther than this from the law"
     );
 
+    argList::addOption
+    (
+        "points",
+        "((x y z) ...)",
+        "Print the law's transformation of these tank-frame points at each"
+        " selected time instead of checking the mesh"
+    );
+
     #include "setRootCase.H"
     #include "createTime.H"
 
@@ -61,6 +74,29 @@ int main(int argc, char *argv[])
 
     const tankMotionLaw law(runTime);
     Info<< "Motion law: " << law.type() << nl << endl;
+
+    if (args.found("points"))
+    {
+        const pointField points0(args.getList<point>("points"));
+
+        const auto oldPrecision = Info().precision(15);
+        for (const instant& inst : timeSelector::select0(runTime, args))
+        {
+            runTime.setTime(inst, 0);
+            const tankKinematics::State state(law.state(runTime.value()));
+
+            Info<< "Time = " << runTime.timeName() << nl;
+            for (const point& p0 : points0)
+            {
+                Info<< "point " << p0 << " -> "
+                    << toFoam(state.transform(toTankKinematics(p0))) << nl;
+            }
+        }
+        Info().precision(oldPrecision);
+
+        Info<< nl << "End\n" << endl;
+        return 0;
+    }
 
     const pointIOField points0
     (

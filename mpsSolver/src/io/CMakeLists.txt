@@ -5,6 +5,8 @@ add_library(mpsIO STATIC
     foamTokenizer.cpp
     foamEval.cpp
     foamDictionary.cpp
+    foamDictionaryParser.cpp
+    foamValues.cpp
     functionObjectReader.cpp
     caseReader.cpp
     motionReader.cpp

@@ -70,9 +70,19 @@ double ranged
     return v;
 }
 
+// a value greater than lo, defaulted when absent
 double above(const Dictionary& d, const std::string& key, double value, double lo)
 {
-    return ranged(d, key, value, lo, HUGE_VAL, true);
+    if (!d.found(key))
+    {
+        return value;
+    }
+    const double v = d.get<double>(key);
+    if (!(v > lo))
+    {
+        badValue(d, key, "must be greater than " + text(lo) + ", got " + text(v));
+    }
+    return v;
 }
 
 std::string oneOf
@@ -150,7 +160,8 @@ void checkDimensions
 TankGeometry readTank(const Dictionary& d)
 {
     TankGeometry tank;
-    const std::string shape = oneOf(d, "shape", "", {"rectangular", "chamfered"});
+    const std::string shape =
+        oneOf(d, "shape", d.get<std::string>("shape"), {"rectangular", "chamfered"});
     tank.shape = shape == "chamfered" ? TankGeometry::Shape::chamfered : TankGeometry::Shape::rectangular;
     tank.length = positive(d, "length");
     tank.breadth = positive(d, "breadth");

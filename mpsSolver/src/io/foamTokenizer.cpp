@@ -239,8 +239,16 @@ private:
         ++i_;
         if (peek() == '{')
         {
-            // a #{ code #} block: kept as one directive for the parser to reject
-            ++i_;
+            // a #{ code #} block: one directive for the parser to reject
+            const std::size_t close = s_.find("#}", i_ + 1);
+            if (close == std::string::npos)
+            {
+                fail("unterminated #{", t.line);
+            }
+            for (; i_ < close + 2; ++i_)
+            {
+                line_ += s_[i_] == '\n';
+            }
             t.text = "#{";
             tokens.push_back(t);
             return;

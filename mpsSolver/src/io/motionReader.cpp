@@ -2,6 +2,7 @@
 #include "motionReader.hpp"
 #include "motionLawFactory.H"
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 
@@ -139,7 +140,7 @@ std::string MotionCoeffs::filePath(const std::string& key) const
         i = j - 1;
     }
     const std::filesystem::path p(expanded);
-    return p.is_absolute() ? p.string() : (std::filesystem::path(caseDir_) / p).string();
+    return (p.is_absolute() ? p : std::filesystem::path(caseDir_) / p).lexically_normal().string();
 }
 
 void MotionCoeffs::error(const std::string& key, const std::string& message) const

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sensorSampling.hpp"
+#include "kernel.hpp"
 
 #include <cmath>
 #include <limits>
@@ -33,11 +34,6 @@ vec3 TankPlacement::toTank(const vec3& x) const
     return p0;
 }
 
-double sensorKernel(double r, double re)
-{
-    return r < re ? re/(0.85*r + 0.15*re) - 1 : 0;
-}
-
 double samplePressure(const Particles& particles, const vec3& point, double radius)
 {
     const double radius2 = radius*radius;
@@ -57,7 +53,7 @@ double samplePressure(const Particles& particles, const vec3& point, double radi
         {
             continue;
         }
-        const double w = sensorKernel(std::sqrt(r2), radius);
+        const double w = kernelWeight(std::sqrt(r2), radius);
         weighted += w*particles.p[i];
         weights += w;
     }
@@ -69,7 +65,7 @@ double sampleElevation
     const Particles& particles,
     double x,
     double y,
-    double halfWidth,
+    double spacing,
     double stillLevel,
     int dimension,
     const TankPlacement& placement
@@ -83,17 +79,17 @@ double sampleElevation
             continue;
         }
         const vec3 p = placement.toTank({particles.x[i], particles.y[i], particles.z[i]});
-        if (std::fabs(p[0] - x) > halfWidth)
+        if (std::fabs(p[0] - x) > spacing)
         {
             continue;
         }
-        if (dimension == 3 && std::fabs(p[1] - y) > halfWidth)
+        if (dimension == 3 && std::fabs(p[1] - y) > spacing)
         {
             continue;
         }
         top = std::fmax(top, p[2]);
     }
-    return std::isfinite(top) ? top - stillLevel : -stillLevel;
+    return std::isfinite(top) ? top + 0.5*spacing - stillLevel : -stillLevel;
 }
 
 } // namespace mps

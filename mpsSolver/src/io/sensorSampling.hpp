@@ -27,25 +27,24 @@ struct TankPlacement
     vec3 toTank(const vec3& x) const;
 };
 
-// The paper's kernel W(r) = re/(0.85 r + 0.15 re) - 1 for r < re, else 0
-double sensorKernel(double r, double re);
-
-// Kernel-weighted mean pressure of the fluid and wall particles within
-// radius of the lab point (dummies carry no solved pressure); 0 when none is
-// within the radius (a dry sensor).
+// Mean pressure of the fluid and wall particles within radius of the lab
+// point, weighted by the paper's kernel W(r) = re/(0.85 r + 0.15 re) - 1
+// with re = radius (kernel.hpp); dummies carry no solved pressure. 0 when
+// no particle is within the radius (a dry sensor).
 double samplePressure(const Particles& particles, const vec3& point, double radius);
 
 // Free-surface elevation above stillLevel on the tank's vertical line
-// through the tank-frame (x, y): the highest fluid particle, in the tank
-// frame, within halfWidth of the line (in x only for dimension 2, where the
-// particles lie in one x-z plane), minus stillLevel; -stillLevel when the
-// line is dry.
+// through the tank-frame (x, y). The particles within one spacing of the
+// line (in x only for dimension 2, where they lie in one x-z plane) are
+// converted to the tank frame; a particle stands for a cell of one spacing,
+// so the surface is half a spacing above the highest fluid particle there.
+// A dry line reads -stillLevel.
 double sampleElevation
 (
     const Particles& particles,
     double x,
     double y,
-    double halfWidth,
+    double spacing,
     double stillLevel,
     int dimension,
     const TankPlacement& placement = TankPlacement()

@@ -48,7 +48,11 @@ WriteSchedule::WriteSchedule(const Control& control, double startTime)
 
 long WriteSchedule::writeIndex(double time, double deltaT) const
 {
-    return static_cast<long>(std::floor((time - startTime_ + 0.5*deltaT)/interval_));
+    // Steps that land on write times need only a rounding tolerance; others
+    // write at the step nearest to the write time, as OpenFOAM does.
+    const bool landsOnWrites = mode_ == Mode::adjustableRunTime && adjustTimeStep_;
+    const double tolerance = landsOnWrites ? 1e-9*interval_ : 0.5*deltaT;
+    return static_cast<long>(std::floor((time - startTime_ + tolerance)/interval_));
 }
 
 double WriteSchedule::stepLimit(double time, double lastDeltaT) const

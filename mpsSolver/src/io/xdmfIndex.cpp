@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -50,6 +51,21 @@ void dataItem(std::ostream& os, const std::string& file, const SnapshotDataset& 
         << "</DataItem>\n";
 }
 
+// the shortest text that reads back as value
+std::string exactNumber(double value)
+{
+    char buffer[40];
+    for (int precision = 6; precision <= 17; ++precision)
+    {
+        std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+        if (std::strtod(buffer, nullptr) == value)
+        {
+            break;
+        }
+    }
+    return buffer;
+}
+
 bool sameTime(double a, double b)
 {
     return std::fabs(a - b) <= 1e-12*std::max(1.0, std::fabs(a));
@@ -60,7 +76,6 @@ bool sameTime(double a, double b)
 std::string xdmfText(const std::vector<SnapshotInfo>& snapshots)
 {
     std::ostringstream os;
-    os.precision(17);
     os  << "<?xml version=\"1.0\" ?>\n"
         << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
         << "<Xdmf Version=\"3.0\">\n"
@@ -70,7 +85,7 @@ std::string xdmfText(const std::vector<SnapshotInfo>& snapshots)
     {
         const std::string file = fileName(s.path);
         os  << "      <Grid Name=\"" << escapeXml(file) << "\" GridType=\"Uniform\">\n"
-            << "        <Time Value=\"" << s.time << "\"/>\n"
+            << "        <Time Value=\"" << exactNumber(s.time) << "\"/>\n"
             << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\""
             << s.count << "\" NodesPerElement=\"1\"/>\n";
         for (const SnapshotDataset& set : snapshotDatasets())

@@ -25,10 +25,12 @@ void CellList::build(const Particles& particles, double minimumCellSize)
     {
         double l = std::numeric_limits<double>::infinity();
         double h = -l;
+        std::size_t nonFinite = 0;
         const std::vector<double>& c = *coords[a];
-        #pragma omp parallel for reduction(min:l) reduction(max:h) schedule(static)
+        #pragma omp parallel for reduction(min:l) reduction(max:h) reduction(+:nonFinite) schedule(static)
         for (std::size_t i = 0; i < n; ++i)
         {
+            nonFinite += std::isfinite(c[i]) ? 0 : 1;
             l = std::min(l, c[i]);
             h = std::max(h, c[i]);
         }
@@ -36,7 +38,7 @@ void CellList::build(const Particles& particles, double minimumCellSize)
         {
             l = h = 0;
         }
-        if (!std::isfinite(l) || !std::isfinite(h))
+        if (nonFinite > 0 || !std::isfinite(l) || !std::isfinite(h))
         {
             throw std::runtime_error("neighbour search: a particle position is not finite");
         }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib> // EXPERIMENT
 
 namespace mps
 {
@@ -149,7 +150,8 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
             continue;
         }
         double pMin = p[i];
-        forNeighbours(particles, neighbours, i, model.radius, sources,
+        static const int form = std::getenv("GRADFORM") ? std::atoi(std::getenv("GRADFORM")) : 0; // EXPERIMENT
+        if (form == 0) forNeighbours(particles, neighbours, i, model.radius, sources,
             [&](std::size_t j, double, double, double, double)
             {
                 pMin = std::min(pMin, p[j]);
@@ -158,7 +160,7 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
         forNeighbours(particles, neighbours, i, model.radius, sources,
             [&](std::size_t j, double dx, double dy, double dz, double r2)
             {
-                const double s = (p[j] - pMin)/r2*kernelWeight(std::sqrt(r2), model.radius);
+                const double s = (form == 1 ? p[j] + p[i] : p[j] - pMin)/r2*kernelWeight(std::sqrt(r2), model.radius);
                 gx += s*dx;
                 gy += s*dy;
                 gz += s*dz;

@@ -8,6 +8,7 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
+#include <cstdlib> // EXPERIMENT
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -25,6 +26,7 @@ PressureSolverSettings PressureSolverSettings::from(const MpsNumerics& numerics)
     }
     s.tolerance = numerics.pressureTolerance;
     s.maxIterations = numerics.pressureMaxIter;
+    if (std::getenv("MPS_CLAMP")) s.clampNegative = true; // EXPERIMENT
     if (numerics.pressurePreconditioner == "incompleteCholesky")
     {
         s.preconditioner = Preconditioner::incompleteCholesky;

@@ -147,15 +147,17 @@ CaseDescription chamferedTank()
     return c;
 }
 
-// independent of TankShape: the octagon written directly
+// Independent of TankShape: the octagon written directly. Points on a face
+// (within round-off) count as outside, as in the generator.
 bool insideOctagon(const TankGeometry& t, double y, double z)
 {
     const double wl = t.lowerChamferWidth, hl = t.lowerChamferHeight;
     const double wu = t.upperChamferWidth, hu = t.upperChamferHeight;
     const double B = t.breadth, H = t.height;
-    return y > 0 && y < B && z > 0 && z < H
-        && y/wl + z/hl > 1 && (B - y)/wl + z/hl > 1
-        && y/wu + (H - z)/hu > 1 && (B - y)/wu + (H - z)/hu > 1;
+    const double tol = 1e-9;
+    return y > tol && y < B - tol && z > tol && z < H - tol
+        && y/wl + z/hl > 1 + tol && (B - y)/wl + z/hl > 1 + tol
+        && y/wu + (H - z)/hu > 1 + tol && (B - y)/wu + (H - z)/hu > 1 + tol;
 }
 
 TEST(ParticleGeneration, ChamferedSectionHasNoFluidOutsideTheOctagon)

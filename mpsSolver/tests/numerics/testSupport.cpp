@@ -23,7 +23,8 @@ Particles latticeBlock(int dimension, double l0, int nx, int ny, int nz)
 std::size_t blockIndex(int dimension, int nx, int ny, int i, int j, int k)
 {
     const int nj = dimension == 3 ? ny : 1;
-    return static_cast<std::size_t>(i + nx*(j + nj*k));
+    const int jj = dimension == 3 ? j : 0;
+    return static_cast<std::size_t>(i + nx*(jj + nj*k));
 }
 
 Neighbourhood neighbourhood(const Particles& particles, double radius)

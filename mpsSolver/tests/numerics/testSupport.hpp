@@ -14,7 +14,7 @@ namespace mps::test
 // 2D ny is ignored and y = 0.
 Particles latticeBlock(int dimension, double l0, int nx, int ny, int nz);
 
-// The index of the lattice particle (i, j, k) of latticeBlock.
+// The index of the lattice particle (i, j, k) of latticeBlock (j ignored in 2D).
 std::size_t blockIndex(int dimension, int nx, int ny, int i, int j, int k);
 
 struct Neighbourhood

@@ -197,4 +197,43 @@ void Foam::tankFrame::makeRelative(volVectorField& U) const
 }
 
 
+Foam::tmp<Foam::volVectorField> Foam::tankFrame::labVelocity
+(
+    const volVectorField& U
+) const
+{
+    const tankKinematics::State s(law_.state(runTime_.value()));
+
+    const fvMesh& mesh = U.mesh();
+    const dimensionedVector V
+    (
+        "V", dimVelocity, toFoam(s.rotateToTank(s.velocity))
+    );
+    const dimensionedVector W
+    (
+        "Omega", dimless/dimTime, toFoam(s.rotateToTank(s.omega))
+    );
+    const dimensionedVector c("centre", dimLength, toFoam(s.centre));
+    const dimensionedTensor R("R", dimless, toFoam(s.R));
+
+    tmp<volVectorField> tUlab
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "Ulab",
+                runTime_.timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            R & (U + V + (W ^ (mesh.C() - c)))
+        )
+    );
+
+    return tUlab;
+}
+
+
 // ************************************************************************* //

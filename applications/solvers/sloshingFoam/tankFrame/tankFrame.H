@@ -145,6 +145,10 @@ public:
 
         //- Tank-fixed frame, at t = 0: lab velocity to relative velocity
         void makeRelative(volVectorField& U) const;
+
+        //- Tank-fixed frame: the lab velocity, in lab axes, of the fluid at
+        //  each cell (R (U + V' + Omega' x r)), named Ulab
+        tmp<volVectorField> labVelocity(const volVectorField& U) const;
 };
 
 

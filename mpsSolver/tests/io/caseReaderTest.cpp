@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "caseFixture.hpp"
+#include "caseReader.hpp"
+#include "testFiles.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace mps;
+using mps::test::CaseFixture;
+using mps::test::errorOf;
+
+TEST(caseReader, readsEveryFile)
+{
+    CaseFixture fixture;
+    const std::string dir = fixture.write();
+    CaseNotes notes;
+    const CaseDescription c = readCase(dir, &notes);
+
+    EXPECT_EQ(c.caseDir, dir);
+    EXPECT_EQ(c.tank.shape, TankGeometry::Shape::chamfered);
+    EXPECT_EQ(c.tank.length, 0.834);
+    EXPECT_EQ(c.tank.breadth, 0.664);
+    EXPECT_EQ(c.tank.height, 0.477);
+    EXPECT_EQ(c.tank.lowerChamferWidth, 0.06);
+    EXPECT_EQ(c.tank.lowerChamferHeight, 0.06);
+    EXPECT_EQ(c.tank.upperChamferWidth, 0.17);
+    EXPECT_EQ(c.tank.upperChamferHeight, 0.17);
+    EXPECT_EQ(c.tank.fillDepth, 0.7*0.477);
+    EXPECT_EQ(c.tank.dimension, 3);
+    EXPECT_EQ(c.tank.particleSpacing, 0.01);
+    EXPECT_EQ(c.tank.columnLength, 0);
+
+    EXPECT_EQ(c.water.nu, 1e-06);
+    EXPECT_EQ(c.water.rho, 998.2);
+    EXPECT_EQ(c.gravity, (vec3{0, 0, -9.81}));
+
+    EXPECT_EQ(c.control.startFrom, "startTime");
+    EXPECT_EQ(c.control.startTime, 0);
+    EXPECT_EQ(c.control.endTime, 2.5);
+    EXPECT_EQ(c.control.deltaT, 1e-4);
+    EXPECT_EQ(c.control.writeControl, "adjustableRunTime");  // from "adjustable"
+    EXPECT_EQ(c.control.writeInterval, 0.05);
+    EXPECT_TRUE(c.control.adjustTimeStep);
+    EXPECT_EQ(c.control.maxCo, 0.15);
+    EXPECT_EQ(c.control.maxDeltaT, 1e-3);
+
+    EXPECT_EQ(c.numerics.numberDensityRadius, 2.1);
+    EXPECT_EQ(c.numerics.laplacianRadius, 3.1);
+    EXPECT_EQ(c.numerics.sourceBlending, 0.02);
+    EXPECT_EQ(c.numerics.surfaceThreshold, 0.8);
+    EXPECT_EQ(c.numerics.surfaceUpperThreshold, 0.95);
+    EXPECT_EQ(c.numerics.surfaceVectorRatio, 0.8);
+    EXPECT_EQ(c.numerics.collisionDistance, 0.45);
+    EXPECT_EQ(c.numerics.collisionRestitution, 0.3);
+    EXPECT_EQ(c.numerics.dummyLayers, 3);
+    EXPECT_EQ(c.numerics.sensorRadius, 2.5);
+    EXPECT_EQ(c.numerics.pressureTolerance, 1e-9);
+    EXPECT_EQ(c.numerics.pressureMaxIter, 500);
+    EXPECT_EQ(c.numerics.pressurePreconditioner, "diagonal");
+
+    ASSERT_EQ(c.probes.size(), 1u);
+    EXPECT_EQ(c.probes[0].name, "tankProbes");
+    EXPECT_EQ(c.probes[0].fields, (std::vector<std::string>{"p"}));
+    EXPECT_EQ(c.probes[0].sensorNames, (std::vector<std::string>{"P1", "P2"}));
+    EXPECT_EQ(c.probes[0].locations, (std::vector<vec3>{{0, 0.332, 0.25}, {0, 0.332, 0.35}}));
+    EXPECT_EQ(c.probes[0].sensorDiameter, 0);
+    ASSERT_EQ(c.gauges.size(), 1u);
+    EXPECT_EQ(c.gauges[0].name, "waveGauges");
+    EXPECT_EQ(c.gauges[0].gaugeNames, (std::vector<std::string>{"G1"}));
+    EXPECT_EQ(c.gauges[0].locations, (std::vector<vec3>{{0.05, 0.332, 0}}));
+    EXPECT_EQ(notes.skippedFunctions, (std::vector<std::string>{"minMax (fieldMinMax)"}));
+    EXPECT_TRUE(notes.messages.empty());
+
+    EXPECT_EQ(c.motionFunction, "pitchMotion");
+}
+
+TEST(caseReader, optionalFilesAndDefaults)
+{
+    CaseFixture fixture;
+    fixture.files["system/mpsDict"] = "";
+    fixture.files["constant/dynamicMeshDict"] = "";
+    fixture.edit("system/tankDict", "shape           chamfered;", "shape rectangular;");
+    fixture.edit("system/controlDict", "adjustTimeStep  yes;\nmaxCo           0.15;\nmaxDeltaT       1e-3;\n", "");
+    fixture.edit("system/controlDict", "writeControl    adjustable;", "");
+    fixture.edit("system/controlDict", "startFrom       startTime;\nstartTime       0;\n", "");
+    CaseNotes notes;
+    const CaseDescription c = readCase(fixture.write(), &notes);
+    const MpsNumerics defaults;
+    EXPECT_EQ(c.numerics.laplacianRadius, defaults.laplacianRadius);
+    EXPECT_EQ(c.numerics.pressurePreconditioner, defaults.pressurePreconditioner);
+    EXPECT_EQ(c.motionFunction, "");
+    EXPECT_EQ(c.tank.shape, TankGeometry::Shape::rectangular);
+    EXPECT_EQ(c.tank.lowerChamferWidth, 0);  // a rectangular tank has none
+    const Control control;
+    EXPECT_EQ(c.control.adjustTimeStep, control.adjustTimeStep);
+    EXPECT_EQ(c.control.maxCo, control.maxCo);
+    EXPECT_EQ(c.control.writeControl, control.writeControl);
+    EXPECT_EQ(c.control.startTime, 0);
+    ASSERT_EQ(notes.messages.size(), 1u);
+    EXPECT_NE(notes.messages[0].find("system/mpsDict not found"), std::string::npos);
+}
+
+TEST(caseReader, flatPressureKeywordsAndStaticMesh)
+{
+    CaseFixture fixture;
+    fixture.edit("system/mpsDict",
+                 "pressureSolver\n{\n    tolerance       1e-9;\n    maxIter         500;\n"
+                 "    preconditioner  diagonal;\n}\n",
+                 "pressureTolerance 1e-7;\npressureMaxIter 99;\npressurePreconditioner diagonal;\n");
+    fixture.files["constant/dynamicMeshDict"] = "dynamicFvMesh staticFvMesh;\n";
+    fixture.edit("system/tankDict", "particleSpacing 0.01;", "particleSpacing 0.01;\ncolumnLength 0.3;");
+    const CaseDescription c = readCase(fixture.write());
+    EXPECT_EQ(c.numerics.pressureTolerance, 1e-7);
+    EXPECT_EQ(c.numerics.pressureMaxIter, 99);
+    EXPECT_EQ(c.numerics.pressurePreconditioner, "diagonal");
+    EXPECT_EQ(c.motionFunction, "");
+    EXPECT_EQ(c.tank.columnLength, 0.3);
+}
+
+TEST(caseReader, sensorsWithinOneSpacingOfTheTankAreAccepted)
+{
+    CaseFixture fixture;
+    fixture.edit("system/controlDict", "location (0 0.332 0.25)", "location (-0.01 0.332 0.487)");
+    const CaseDescription c = readCase(fixture.write());
+    EXPECT_EQ(c.probes[0].locations[0], (vec3{-0.01, 0.332, 0.487}));
+}
+
+TEST(caseReader, olderTransportAndMotionLayouts)
+{
+    CaseFixture fixture;
+    fixture.files["constant/transportProperties"] =
+        "phases (water air);\nwater { transportModel Newtonian; nu nu [0 2 -1 0 0 0 0] 1e-06; rho rho [1 -3 0 0 0 0 0] 1000; }\n";
+    fixture.files["constant/dynamicMeshDict"] =
+        "dynamicFvMesh dynamicMotionSolverFvMesh;\nsolidBodyCoeffs\n{\n    solidBodyMotionFunction swayMotion;\n"
+        "    swayMotionCoeffs { amplitude (0.02 0 0); omega 5.8125; }\n}\n";
+    const CaseDescription c = readCase(fixture.write());
+    EXPECT_EQ(c.water.rho, 1000);
+    EXPECT_EQ(c.motionFunction, "swayMotion");
+}
+
+namespace
+{
+
+struct BadCase
+{
+    std::string file;     // within the case
+    std::string from;     // replaced in the default text ...
+    std::string to;       // ... by this
+    std::string keyword;  // the keyword the message names ("" for none)
+    std::string anchor;   // text on the line the message names ("" for none)
+    std::string detail;   // and a part of the message
+};
+
+void PrintTo(const BadCase& b, std::ostream* os)
+{
+    *os << b.file << ": " << b.to;
+}
+
+class caseReaderErrors : public ::testing::TestWithParam<BadCase> {};
+
+} // namespace
+
+TEST_P(caseReaderErrors, nameFileLineAndKeyword)
+{
+    const BadCase& b = GetParam();
+    CaseFixture fixture;
+    if (b.from.empty())
+    {
+        fixture.files[b.file] = b.to;
+    }
+    else
+    {
+        fixture.edit(b.file, b.from, b.to);
+    }
+    const std::string dir = fixture.write();
+    const std::string message = errorOf([&] { readCase(dir); });
+    ASSERT_FALSE(message.empty()) << "no error";
+    std::string where = fixture.path(b.file);
+    if (!b.anchor.empty())
+    {
+        where += ":" + std::to_string(mps::test::lineOf(fixture.files[b.file], b.anchor));
+    }
+    EXPECT_EQ(message.rfind(where + ": ", 0), 0u) << message;
+    if (!b.keyword.empty())
+    {
+        EXPECT_NE(message.find("keyword '" + b.keyword + "'"), std::string::npos) << message;
+    }
+    EXPECT_NE(message.find(b.detail), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(tankDict, caseReaderErrors, ::testing::Values(
+    BadCase{"system/tankDict", "length          0.834;", "length -1;", "length", "length -1", "must be positive"},
+    BadCase{"system/tankDict", "shape           chamfered;", "shape round;", "shape", "shape round", "'round' is not one of: rectangular, chamfered"},
+    BadCase{"system/tankDict", "fillDepth       #eval{ 0.7*$height };", "fillDepth 0.5;", "fillDepth", "fillDepth 0.5", "must lie in (0, height = 0.477]"},
+    BadCase{"system/tankDict", "fillDepth       #eval{ 0.7*$height };", "fillDepth 0;", "fillDepth", "fillDepth 0", "must lie in (0, height"},
+    BadCase{"system/tankDict", "dimension       3;", "dimension 1;", "dimension", "dimension 1", "must be 2 or 3"},
+    BadCase{"system/tankDict", "dimension       3;", "dimension 2.5;", "dimension", "dimension 2.5", "expected an integer"},
+    BadCase{"system/tankDict", "particleSpacing 0.01;", "particleSpacing 0;", "particleSpacing", "particleSpacing 0", "must be positive"},
+    BadCase{"system/tankDict", "particleSpacing 0.01;", "particleSpacing 0.2;", "particleSpacing", "particleSpacing 0.2", "fewer than 3 particles across fillDepth"},
+    BadCase{"system/tankDict", "lowerChamfer    (0.06 0.06);", "lowerChamfer (0.4 0.06);", "lowerChamfer", "lowerChamfer (0.4", "less than breadth"},
+    BadCase{"system/tankDict", "upperChamfer    (0.17 0.17);", "upperChamfer (0.17 0.45);", "upperChamfer", "upperChamfer (0.17 0.45", "chamfer heights together must be less than height"},
+    BadCase{"system/tankDict", "lowerChamfer    (0.06 0.06);", "lowerChamfer (0.06);", "lowerChamfer", "lowerChamfer (0.06)", "expected (width height)"},
+    BadCase{"system/tankDict", "lowerChamfer    (0.06 0.06);", "lowerChamfer (-0.06 0.06);", "lowerChamfer", "lowerChamfer (-0.06", "must not be negative"},
+    BadCase{"system/tankDict", "particleSpacing 0.01;", "particleSpacing 0.01;\ncolumnLength 2;", "columnLength", "columnLength 2", "must lie in (0, length"},
+    BadCase{"system/tankDict", "breadth         0.664;\n", "", "breadth", "", "is undefined"},
+    BadCase{"system/tankDict", "", "", "", "", "cannot open file"}
+));
+
+INSTANTIATE_TEST_SUITE_P(transportAndGravity, caseReaderErrors, ::testing::Values(
+    BadCase{"constant/transportProperties", "[1 -3 0 0 0 0 0] 998.2", "-1", "rho", "rho             -1", "must be positive"},
+    BadCase{"constant/transportProperties", "[0 2 -1 0 0 0 0] 1e-06", "[0 2 -2 0 0 0 0] 1e-06", "nu", "[0 2 -2", "wrong dimensions, expected [0 2 -1 0 0 0 0]"},
+    BadCase{"constant/transportProperties", "Newtonian;\n    nu              [0", "powerLaw;\n    nu              [0", "transportModel", "powerLaw", "only Newtonian"},
+    BadCase{"constant/transportProperties", "phases (water air);", "phases (oil air);", "oil", "", "is undefined"},
+    BadCase{"constant/g", "value           (0 0 -9.81);", "value (0 -9.81 0);", "value", "value (0", "gravity must point along -z"},
+    BadCase{"constant/g", "dimensions      [0 1 -2 0 0 0 0];", "dimensions [0 1 -1 0 0 0 0];", "dimensions", "dimensions [", "wrong dimensions"}
+));
+
+INSTANTIATE_TEST_SUITE_P(controlDict, caseReaderErrors, ::testing::Values(
+    BadCase{"system/controlDict", "deltaT          1e-4;", "deltaT 0;", "deltaT", "deltaT 0", "must be positive"},
+    BadCase{"system/controlDict", "endTime         2.5;", "endTime 0;", "endTime", "endTime 0", "must be greater than startTime"},
+    BadCase{"system/controlDict", "endTime         2.5;", "endTime abc;", "endTime", "endTime abc", "expected a number, got 'abc'"},
+    BadCase{"system/controlDict", "writeControl    adjustable;", "writeControl clockTime;", "writeControl", "writeControl clockTime", "'clockTime' is not one of"},
+    BadCase{"system/controlDict", "startFrom       startTime;", "startFrom firstTime;", "startFrom", "startFrom firstTime", "'firstTime' is not one of"},
+    BadCase{"system/controlDict", "stopAt          endTime;", "stopAt writeNow;", "stopAt", "stopAt writeNow", "not one of: endTime"},
+    BadCase{"system/controlDict", "writeInterval   0.05;", "writeInterval -1;", "writeInterval", "writeInterval -1", "must be positive"},
+    BadCase{"system/controlDict", "writeControl    adjustable;\nwriteInterval   0.05;", "writeControl timeStep;\nwriteInterval 2.5;", "writeInterval", "writeInterval 2.5", "whole number of steps"},
+    BadCase{"system/controlDict", "maxCo           0.15;", "maxCo 0;", "maxCo", "maxCo 0", "must be greater than 0, got 0"},
+    BadCase{"system/controlDict", "adjustTimeStep  yes;", "adjustTimeStep maybe;", "adjustTimeStep", "adjustTimeStep maybe", "expected a switch"},
+    BadCase{"system/controlDict", "location (0 0.332 0.35)", "location (0 0.332 0.6)", "location", "0.332 0.6", "sensor 'P2' of 'tankProbes' at (0 0.332 0.6) is outside the tank"},
+    BadCase{"system/controlDict", "location (0 0.332 0.25)", "location (-0.0101 0.332 0.25)", "location", "-0.0101", "sensor 'P1'"},
+    BadCase{"system/controlDict", "location (0.05 0.332 0)", "location (1.5 0.332 0)", "location", "(1.5", "sensor 'G1' of 'waveGauges'"},
+    BadCase{"system/controlDict", "location (0 0.332 0.25)", "location (0 0.332)", "location", "(0 0.332)", "expected a vector (x y z)"},
+    BadCase{"system/controlDict", "P1  { location (0 0.332 0.25); }\n            P2  { location (0 0.332 0.35); }\n", "", "", "sensors\n", "'tankProbes' has no sensors"},
+    BadCase{"system/controlDict", "P1  { location (0 0.332 0.25); }", "P1 (0 0 0);", "P1", "P1 (0 0 0)", "is a dictionary: P1 { location (x y z); }"},
+    BadCase{"system/controlDict", "        type fieldMinMax;\n", "", "type", "minMax\n", "is undefined in dictionary 'functions.minMax'"},
+    BadCase{"system/controlDict", "application     sloshingFoam;", "#includeEtc \"caseDicts/setConstraintTypes\"", "", "#includeEtc", "#includeEtc is not supported"},
+    BadCase{"system/controlDict", "application     sloshingFoam;", "#inputMode merge", "", "#inputMode", "unsupported directive #inputMode"}
+));
+
+INSTANTIATE_TEST_SUITE_P(mpsDict, caseReaderErrors, ::testing::Values(
+    BadCase{"system/mpsDict", "laplacianRadius       3.1;", "laplacianRadus 3.1;", "laplacianRadus", "laplacianRadus", "is not known (did you mean 'laplacianRadius'?) (known: numberDensityRadius, "},
+    BadCase{"system/mpsDict", "sourceBlending        0.02;", "sourceBlending 2;", "sourceBlending", "sourceBlending 2", "must lie in [0, 1]"},
+    BadCase{"system/mpsDict", "surfaceUpperThreshold 0.95;", "surfaceUpperThreshold 0.7;", "surfaceUpperThreshold", "surfaceUpperThreshold 0.7", "must lie in [0.8, 1]"},
+    BadCase{"system/mpsDict", "numberDensityRadius   2.1;", "numberDensityRadius 0.5;", "numberDensityRadius", "numberDensityRadius 0.5", "must be greater than 1, got 0.5"},
+    BadCase{"system/mpsDict", "collisionDistance     0.45;", "collisionDistance 0;", "collisionDistance", "collisionDistance 0", "must lie in (0, 1]"},
+    BadCase{"system/mpsDict", "dummyLayers           3;", "dummyLayers 2.5;", "dummyLayers", "dummyLayers 2.5", "expected an integer"},
+    BadCase{"system/mpsDict", "preconditioner  diagonal;", "preconditioner  ilu;", "preconditioner", "ilu", "'ilu' is not one of: incompleteCholesky, diagonal"},
+    BadCase{"system/mpsDict", "maxIter         500;", "maxIter 0;", "maxIter", "maxIter 0", "must be at least 1"},
+    BadCase{"system/mpsDict", "maxIter         500;", "maxIters 500;", "maxIters", "maxIters", "is not known in dictionary 'pressureSolver' (did you mean 'maxIter'?)"},
+    BadCase{"system/mpsDict", "sensorRadius          2.5;", "sensorRadius 2.5;\npressureTolerance 1e-6;", "pressureTolerance", "pressureTolerance", "given both here and in pressureSolver"}
+));
+
+INSTANTIATE_TEST_SUITE_P(dynamicMeshDict, caseReaderErrors, ::testing::Values(
+    BadCase{"constant/dynamicMeshDict", "frequency   0.85;", "frequency   -0.85;", "frequency", "frequency   -0.85", "must be positive"},
+    BadCase{"constant/dynamicMeshDict", "axis        (0 1 0);", "axis        (0 0 0);", "axis", "axis        (0 0 0)", "zero length"},
+    BadCase{"constant/dynamicMeshDict", "    amplitude   12;\n", "", "amplitude", "pitchMotionCoeffs", "missing keyword 'amplitude'"},
+    BadCase{"constant/dynamicMeshDict", "solidBodyMotionFunction pitchMotion;\n", "", "dynamicFvMesh", "dynamicFvMesh", "no solidBodyMotionFunction"},
+    BadCase{"constant/dynamicMeshDict", "solidBodyMotionFunction pitchMotion;", "solidBodyMotionFunction rollMotion;", "solidBodyMotionFunction", "rollMotion", "unknown motion law 'rollMotion'"}
+));

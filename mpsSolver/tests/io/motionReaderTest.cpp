@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "motionReader.hpp"
+#include "testFiles.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace mps;
+using mps::test::errorOf;
+using mps::test::TemporaryFolder;
+using mps::test::writeFile;
+
+TEST(motionReader, swayCoefficientsReachTheLaw)
+{
+    const TemporaryFolder tmp;
+    writeFile(tmp / "constant/dynamicMeshDict",
+              "dynamicFvMesh dynamicMotionSolverFvMesh;\nmotionSolver solidBody;\n"
+              "solidBodyMotionFunction swayMotion;\n"
+              "swayMotionCoeffs { amplitude (0.02 0 0); omega 5.8125; }\n");
+    const auto law = readMotionLaw(tmp.path(), 10);
+    ASSERT_TRUE(law);
+    EXPECT_EQ(law->type(), "swayMotion");
+    const double t = 0.3;
+    // DESIGN.md: displacement A (1 - cos wt)
+    EXPECT_NEAR(law->state(t).translation.x, 0.02*(1 - std::cos(5.8125*t)), 1e-15);
+    EXPECT_EQ(law->state(t).translation.y, 0);
+}
+
+TEST(motionReader, pitchCoefficientsReachTheLaw)
+{
+    const TemporaryFolder tmp;
+    writeFile(tmp / "constant/dynamicMeshDict",
+              "dynamicFvMesh dynamicMotionSolverFvMesh;\nsolidBodyMotionFunction pitchMotion;\n"
+              "pitchMotionCoeffs { origin (0.417 0.332 0.229); axis (0 1 0); amplitude 12; frequency 0.85; }\n");
+    const auto law = readMotionLaw(tmp.path(), 10);
+    ASSERT_TRUE(law);
+    const double t = 0.2;
+    const tankKinematics::State s = law->state(t);
+    EXPECT_EQ(s.centre.x, 0.417);
+    EXPECT_EQ(s.centre.z, 0.229);
+    const double angle = 12*std::acos(-1.0)/180*std::sin(2*std::acos(-1.0)*0.85*t);
+    EXPECT_NEAR(std::acos(s.R.xx), std::fabs(angle), 1e-12);
+}
+
+TEST(motionReader, atRest)
+{
+    const TemporaryFolder tmp;
+    EXPECT_FALSE(readMotionLaw(tmp.path(), 1));
+    writeFile(tmp / "constant/dynamicMeshDict", "dynamicFvMesh staticFvMesh;\n");
+    EXPECT_FALSE(readMotionLaw(tmp.path(), 1));
+    writeFile(tmp / "constant/dynamicMeshDict", "motionSolver solidBody;\n");
+    EXPECT_FALSE(readMotionLaw(tmp.path(), 1));  // no dynamicFvMesh: static, as OpenFOAM
+    EXPECT_EQ(motionFunctionName(Dictionary::parse("dynamicFvMesh staticFvMesh;", "d")), "");
+}
+
+TEST(motionReader, filePathsAreResolvedAgainstTheCase)
+{
+    const Dictionary d = Dictionary::parse
+    (
+        "a \"<constant>/motion.dat\";\nb \"constant/motion.dat\";\nc \"/data/m.dat\";\n"
+        "e \"$FOAM_CASE/constant/m.dat\";\nf \"$MPS_TEST_UNDEFINED_VARIABLE/m.dat\";\n"
+        "g \"<case>/m.dat\";\n"
+        "components { roll { type rotation; } sway { type translation; } x 1; }\n",
+        "constant/dynamicMeshDict"
+    );
+    const MotionCoeffs coeffs(d, "/cases/tank");
+    EXPECT_EQ(coeffs.filePath("a"), "/cases/tank/constant/motion.dat");
+    EXPECT_EQ(coeffs.filePath("b"), "/cases/tank/constant/motion.dat");
+    EXPECT_EQ(coeffs.filePath("c"), "/data/m.dat");
+    EXPECT_EQ(coeffs.filePath("e"), "/cases/tank/constant/m.dat");
+    EXPECT_EQ(coeffs.filePath("g"), "/cases/tank/m.dat");
+    EXPECT_EQ(errorOf([&] { coeffs.filePath("f"); }),
+              "constant/dynamicMeshDict:5: keyword 'f': undefined environment variable "
+              "'$MPS_TEST_UNDEFINED_VARIABLE' in '$MPS_TEST_UNDEFINED_VARIABLE/m.dat'");
+    EXPECT_EQ(coeffs.subDictNames("components"), (std::vector<std::string>{"roll", "sway"}));
+    EXPECT_EQ(coeffs.subDict("components", "sway").word("type"), "translation");
+    EXPECT_EQ(errorOf([&] { coeffs.subDict("components", "roll").error("axis", "missing"); }),
+              "constant/dynamicMeshDict:7: keyword 'axis' in 'components.roll': missing");
+}

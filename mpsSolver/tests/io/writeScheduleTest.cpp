@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "writeSchedule.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace mps;
+
+namespace
+{
+
+struct Trace
+{
+    std::vector<double> writes;
+    std::vector<double> steps;
+    double end = 0;
+};
+
+// A solver that wants steps of `wanted` and takes what the schedule allows
+Trace simulate(const Control& control, double start, double wanted)
+{
+    WriteSchedule schedule(control, start);
+    Trace run;
+    double t = start;
+    double dt = control.deltaT;
+    long n = 0;
+    while (!schedule.finished(t))
+    {
+        dt = std::min(wanted, schedule.stepLimit(t, dt));
+        t += dt;
+        ++n;
+        run.steps.push_back(dt);
+        if (schedule.reached(t, dt, n))
+        {
+            run.writes.push_back(t);
+        }
+        if (n > 100000)
+        {
+            ADD_FAILURE() << "no end";
+            break;
+        }
+    }
+    run.end = t;
+    return run;
+}
+
+Control control(const std::string& writeControl, double interval, bool adjust)
+{
+    Control c;
+    c.startTime = 0;
+    c.endTime = 1;
+    c.deltaT = 0.01;
+    c.writeControl = writeControl;
+    c.writeInterval = interval;
+    c.adjustTimeStep = adjust;
+    return c;
+}
+
+} // namespace
+
+TEST(writeSchedule, adjustableRunTimeHitsEveryWriteTimeExactly)
+{
+    const Trace run = simulate(control("adjustableRunTime", 0.1, true), 0, 0.03);
+    ASSERT_EQ(run.writes.size(), 10u);
+    for (std::size_t k = 0; k < run.writes.size(); ++k)
+    {
+        EXPECT_NEAR(run.writes[k], 0.1*static_cast<double>(k + 1), 1e-14);
+    }
+    EXPECT_NEAR(run.end, 1, 1e-14);
+    // steps are spread, never a sliver: at least a third of the wanted step
+    for (const double dt : run.steps)
+    {
+        EXPECT_GT(dt, 0.01);
+        EXPECT_LE(dt, 0.03*(1 + 1e-12));
+    }
+}
+
+TEST(writeSchedule, aRestartCountsWriteTimesFromItsStart)
+{
+    Control c = control("adjustableRunTime", 0.25, true);
+    const Trace run = simulate(c, 0.4, 0.02);
+    ASSERT_EQ(run.writes.size(), 2u);
+    EXPECT_NEAR(run.writes[0], 0.65, 1e-14);
+    EXPECT_NEAR(run.writes[1], 0.9, 1e-14);
+    EXPECT_NEAR(run.end, 1, 1e-14);
+}
+
+TEST(writeSchedule, timeStepWritesEveryNSteps)
+{
+    Control c = control("timeStep", 5, false);
+    const Trace run = simulate(c, 0, 0.01);
+    ASSERT_EQ(run.steps.size(), 100u);
+    ASSERT_EQ(run.writes.size(), 20u);
+    EXPECT_NEAR(run.writes[0], 0.05, 1e-12);
+    EXPECT_NEAR(run.writes[19], 1, 1e-12);
+}
+
+TEST(writeSchedule, runTimeWritesAtTheNearestStep)
+{
+    // fixed steps of 0.03 never land on 0.1: write at 0.09, then 0.21 ...
+    Control c = control("runTime", 0.1, false);
+    c.deltaT = 0.03;
+    const Trace run = simulate(c, 0, 0.03);
+    ASSERT_GE(run.writes.size(), 3u);
+    EXPECT_NEAR(run.writes[0], 0.09, 1e-12);
+    EXPECT_NEAR(run.writes[1], 0.21, 1e-12);
+    EXPECT_NEAR(run.writes[2], 0.30, 1e-12);
+    EXPECT_NEAR(run.end, 1, 1e-14);   // the last step is shortened to endTime
+}
+
+TEST(writeSchedule, fixedStepsIgnoreWriteTimesAndSpreadTheLastOnes)
+{
+    // not adjustable: steps of 0.03 until the end, whose remainder of 0.04
+    // is taken as two equal steps rather than 0.03 and a sliver
+    Control c = control("adjustableRunTime", 0.1, false);
+    c.deltaT = 0.03;
+    const Trace run = simulate(c, 0, 0.03);
+    ASSERT_EQ(run.steps.size(), 34u);
+    for (std::size_t i = 0; i < 32; ++i)
+    {
+        EXPECT_DOUBLE_EQ(run.steps[i], 0.03);
+    }
+    EXPECT_NEAR(run.steps[32], 0.02, 1e-12);
+    EXPECT_NEAR(run.steps[33], 0.02, 1e-12);
+    EXPECT_NEAR(run.end, 1, 1e-14);
+}
+
+TEST(writeSchedule, rejectsUnknownControls)
+{
+    EXPECT_THROW(WriteSchedule(control("clockTime", 1, true), 0), std::invalid_argument);
+    EXPECT_THROW(WriteSchedule(control("runTime", 0, true), 0), std::invalid_argument);
+}

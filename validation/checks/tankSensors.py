@@ -1,0 +1,194 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Assertions of validation/checks/Allcheck.tankSensors on the output of the
+tankProbes and tankWaveGauges function objects (hydrostaticTank case).
+
+Each assertion prints one line "PASS: ..." or "FAIL: ..." with its figures
+and tolerance. The files are read with the project's own probes reader
+(validation/sloshpost), so the check also shows that it reads them.
+
+    tankSensors.py hydrostatic CASE RHO G FILL LENGTH HEIGHT CELL DISC
+    tankSensors.py faces STATIC MOVING TIMES...
+    tankSensors.py same SERIAL PARALLEL RTOL
+"""
+
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from sloshpost.sensors import read_probes_file  # noqa: E402
+
+
+def report(ok, what):
+    print(("PASS: " if ok else "FAIL: ") + what)
+    return ok
+
+
+def files_of(case, fo):
+    """The files of a function object: {startTime folder/file: path}."""
+    root = Path(case) / "postProcessing" / fo
+    return {f"{p.parent.name}/{p.name}": p
+            for p in sorted(root.glob("*/*")) if p.is_file()}
+
+
+# --------------------------------------------------------------------------
+# At rest: p = rho g h, elevation 0
+
+def expected_depth(loc, fill, length, height, cell, diameter):
+    """Mean depth below the still surface of the faces a sensor averages
+    over, in the box tank 0 <= x <= length, 0 <= z <= height (2D, faces
+    every `cell`); 0 in the air."""
+    x, _, z = loc
+    if abs(z) < 1e-12 or abs(z - height) < 1e-12:
+        zs = [z]                    # bottom or lid: all faces at one depth
+    else:
+        centres = (np.arange(round(height/cell)) + 0.5)*cell
+        zc = centres[np.argmin(abs(centres - z))]
+        zs = [zc] if diameter == 0 else \
+            [c for c in centres if abs(c - zc) < 0.5*diameter]
+    return float(np.mean([max(fill - zi, 0.0) for zi in zs]))
+
+
+def hydrostatic(case, rho, g, fill, length, height, cell, disc):
+    ok = True
+    for fo, diameter in (("wallProbes", 0.0), ("wallDiscs", disc)):
+        s = read_probes_file(Path(case) / "postProcessing" / fo / "0" / "p")
+        late = s.times >= 0.1 - 1e-12
+        ok &= report(len(s) == 500 and abs(s.times[-1] - 0.5) < 1e-12,
+                     f"{fo}: one row per time step ({len(s)} rows, "
+                     f"last t = {s.times[-1]:g} s; expected 500, 0.5 s)")
+        for j, name in enumerate(s.names):
+            h = expected_depth(s.locations[j], fill, length, height, cell,
+                               diameter)
+            exact = rho*g*h
+            tol = max(0.01*exact, 20.0)
+            err = float(np.max(np.abs(s.values[late, j] - exact)))
+            ok &= report(err <= tol,
+                         f"{fo} {name} at depth {h:.4g} m reads rho g h = "
+                         f"{exact:.2f} Pa at every step after 0.1 s "
+                         f"(max error {err:.3g} Pa <= {tol:.3g} Pa, "
+                         "1 % or 20 Pa)")
+
+    a = read_probes_file(Path(case) / "postProcessing" / "wallProbes" / "0"
+                         / "alpha.water")
+    want = np.array([1.0 if loc[2] < fill else 0.0 for loc in a.locations])
+    err = float(np.max(np.abs(a.values - want)))
+    ok &= report(err < 1e-6, "wallProbes alpha.water is 1 under water and 0 "
+                 f"in the air at every step (max error {err:.2g} < 1e-6)")
+
+    u = read_probes_file(Path(case) / "postProcessing" / "wallProbes" / "0"
+                         / "U")
+    ok &= report(u.values.shape[1:] == (len(u.names), 3),
+                 "wallProbes U has one (x y z) column per sensor "
+                 f"({u.values.shape[1]} columns of {u.values.shape[2]})")
+
+    e = read_probes_file(Path(case) / "postProcessing" / "waveGauges" / "0"
+                         / "elevation")
+    err = float(np.max(np.abs(e.values)))
+    ok &= report(err < 0.5*cell,
+                 f"waveGauges {' '.join(e.names)} read elevation 0 at every "
+                 f"step (max |elevation| {err:.3g} m < half a cell "
+                 f"{0.5*cell:g} m)")
+    return ok
+
+
+# --------------------------------------------------------------------------
+# Moving: the sensor's face centre is the law's transformation
+
+def law_points(case, times, points):
+    """checkTankMotion -points: {time: [transformed points]}."""
+    arg = "(" + " ".join("(%.17g %.17g %.17g)" % tuple(p) for p in points) \
+        + ")"
+    out = subprocess.run(
+        ["checkTankMotion", "-case", str(case), "-time", ",".join(times),
+         "-points", arg],
+        capture_output=True, text=True, check=True).stdout
+    result, t = {}, None
+    for line in out.splitlines():
+        m = re.match(r"^Time = (\S+)", line)
+        if m:
+            t = float(m.group(1))
+            result[t] = []
+        m = re.match(r"^point \(.*\) -> \((.*)\)", line)
+        if m:
+            result[t].append([float(v) for v in m.group(1).split()])
+    return {k: np.array(v) for k, v in result.items()}
+
+
+def faces(static, moving, times):
+    ok = True
+    for fo in ("wallProbes", "wallDiscs"):
+        built = read_probes_file(Path(static) / "postProcessing" / fo / "0"
+                                 / "faceCentres").values[0]
+        law = law_points(moving, times, built)
+        series = [read_probes_file(p) for k, p in files_of(moving, fo).items()
+                  if k.endswith("/faceCentres")]
+        for t in sorted(law):
+            rows = [(s.values[i], s.source.parent.name)
+                    for s in series for i in np.nonzero(
+                        np.abs(s.times - t) < 1e-9)[0]]
+            if not rows:
+                ok &= report(False, f"{fo}: a faceCentres row at t = {t:g}")
+                continue
+            for row, folder in rows:
+                err = float(np.max(np.linalg.norm(row - law[t], axis=1)))
+                moved = float(np.max(np.linalg.norm(row - built, axis=1)))
+                ok &= report(err < 1e-9,
+                             f"{fo} (folder {folder}): every sensor's face "
+                             f"centre at t = {t:g} s is the law's "
+                             "transformation of its face centre as built "
+                             f"(max error {err:.3g} m < 1e-9 m; moved "
+                             f"{moved:.4g} m)")
+    return ok
+
+
+# --------------------------------------------------------------------------
+# Parallel: the serial series, each sensor once
+
+def same(serial, parallel, rtol):
+    ok = True
+    for fo in ("wallProbes", "wallDiscs", "waveGauges"):
+        fs, fp = files_of(serial, fo), files_of(parallel, fo)
+        ok &= report(sorted(fs) == sorted(fp) and len(fs) > 0,
+                     f"{fo}: the parallel run writes the serial run's files "
+                     f"({' '.join(sorted(fp))})")
+        for key in sorted(set(fs) & set(fp)):
+            a, b = read_probes_file(fs[key]), read_probes_file(fp[key])
+            once = (a.names == b.names
+                    and len(set(b.names)) == len(b.names)
+                    and b.values.shape == a.values.shape
+                    and np.array_equal(a.times, b.times))
+            ok &= report(once,
+                         f"{fo} {key}: each of the {len(b.names)} sensors "
+                         f"once, {len(b)} rows, as in serial")
+            if not once:
+                continue
+            scale = float(np.max(np.abs(a.values)))
+            diff = float(np.max(np.abs(a.values - b.values)))
+            rel = diff/scale if scale > 0 else diff
+            ok &= report(rel <= rtol,
+                         f"{fo} {key}: parallel equals serial (max "
+                         f"difference {diff:.3g}, {rel:.3g} of the largest "
+                         f"value {scale:.4g}; <= {rtol:g})")
+    return ok
+
+
+def main(argv):
+    cmd = argv[1]
+    if cmd == "hydrostatic":
+        ok = hydrostatic(argv[2], *[float(v) for v in argv[3:10]])
+    elif cmd == "faces":
+        ok = faces(argv[2], argv[3], argv[4:])
+    elif cmd == "same":
+        ok = same(argv[2], argv[3], float(argv[4]))
+    else:
+        raise SystemExit(f"tankSensors.py: unknown command {cmd}")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
