@@ -7,7 +7,7 @@ and tolerance. The files are read with the project's own probes reader
 (validation/sloshpost), so the check also shows that it reads them.
 
     tankSensors.py hydrostatic CASE RHO G FILL LENGTH HEIGHT CELL DISC
-    tankSensors.py faces STATIC MOVING TIMES...
+    tankSensors.py faces STATIC MOVING LAWCASE TIMES...
     tankSensors.py same SERIAL PARALLEL RTOL
 """
 
@@ -119,14 +119,19 @@ def law_points(case, times, points):
     return {k: np.array(v) for k, v in result.items()}
 
 
-def faces(static, moving, times):
+def faces(static, moving, law_case, times):
+    """The law is evaluated by checkTankMotion in law_case, a serial case
+    with the same law and the time folders asked for."""
     ok = True
     for fo in ("wallProbes", "wallDiscs"):
         built = read_probes_file(Path(static) / "postProcessing" / fo / "0"
                                  / "faceCentres").values[0]
-        law = law_points(moving, times, built)
+        law = law_points(law_case, times, built)
         series = [read_probes_file(p) for k, p in files_of(moving, fo).items()
                   if k.endswith("/faceCentres")]
+        if sorted(law) != sorted(float(t) for t in times):
+            ok &= report(False, f"{fo}: checkTankMotion gives the law at "
+                         f"t = {' '.join(times)} (got {sorted(law)})")
         for t in sorted(law):
             rows = [(s.values[i], s.source.parent.name)
                     for s in series for i in np.nonzero(
@@ -150,30 +155,45 @@ def faces(static, moving, times):
 # Parallel: the serial series, each sensor once
 
 def same(serial, parallel, rtol):
+    """Every parallel file holds each sensor once, one row per time step;
+    the parallel run's first folder (0) equals the serial run's rows at
+    the same times. (After a restart, Debian's interFoam starts a moving
+    case from slightly different fluxes in serial and in parallel, so the
+    rows after it are not compared.)"""
     ok = True
     for fo in ("wallProbes", "wallDiscs", "waveGauges"):
         fs, fp = files_of(serial, fo), files_of(parallel, fo)
-        ok &= report(sorted(fs) == sorted(fp) and len(fs) > 0,
+        ok &= report(len(fp) > 0 and all(k in fp for k in fs),
                      f"{fo}: the parallel run writes the serial run's files "
                      f"({' '.join(sorted(fp))})")
-        for key in sorted(set(fs) & set(fp)):
-            a, b = read_probes_file(fs[key]), read_probes_file(fp[key])
-            once = (a.names == b.names
-                    and len(set(b.names)) == len(b.names)
-                    and b.values.shape == a.values.shape
-                    and np.array_equal(a.times, b.times))
+        for key in sorted(fp):
+            b = read_probes_file(fp[key])
+            ref = fs.get("0/" + key.split("/", 1)[1])
+            a = read_probes_file(ref) if ref else None
+            steps = np.diff(b.times)
+            once = (len(set(b.names)) == len(b.names)
+                    and (a is None or a.names == b.names)
+                    and b.values.shape[1] == len(b.names)
+                    and np.all(steps > 0))
             ok &= report(once,
                          f"{fo} {key}: each of the {len(b.names)} sensors "
-                         f"once, {len(b)} rows, as in serial")
-            if not once:
+                         f"once, {len(b)} rows, times increasing")
+            if not once or a is None or not key.startswith("0/"):
                 continue
-            scale = float(np.max(np.abs(a.values)))
-            diff = float(np.max(np.abs(a.values - b.values)))
+            rows = [int(np.argmin(np.abs(a.times - t))) for t in b.times]
+            if not np.allclose(a.times[rows], b.times, atol=1e-9):
+                ok &= report(False, f"{fo} {key}: serial rows at the "
+                             "parallel run's times")
+                continue
+            av = a.values[rows]
+            scale = float(np.max(np.abs(av)))
+            diff = float(np.max(np.abs(av - b.values)))
             rel = diff/scale if scale > 0 else diff
             ok &= report(rel <= rtol,
-                         f"{fo} {key}: parallel equals serial (max "
-                         f"difference {diff:.3g}, {rel:.3g} of the largest "
-                         f"value {scale:.4g}; <= {rtol:g})")
+                         f"{fo} {key}: parallel equals serial over "
+                         f"{len(b)} steps (max difference {diff:.3g}, "
+                         f"{rel:.3g} of the largest value {scale:.4g}; "
+                         f"<= {rtol:g})")
     return ok
 
 
@@ -182,7 +202,7 @@ def main(argv):
     if cmd == "hydrostatic":
         ok = hydrostatic(argv[2], *[float(v) for v in argv[3:10]])
     elif cmd == "faces":
-        ok = faces(argv[2], argv[3], argv[4:])
+        ok = faces(argv[2], argv[3], argv[4], argv[5:])
     elif cmd == "same":
         ok = same(argv[2], argv[3], float(argv[4]))
     else:

@@ -181,6 +181,11 @@ int main(int argc, char *argv[])
             while (pimple.correct())
             {
                 #include "pEqn.H"
+
+                if (frame.velocityFromFlux())
+                {
+                    #include "UfromFlux.H"
+                }
             }
 
             if (pimple.turbCorr())

@@ -11,9 +11,12 @@ namespace mps
 namespace
 {
 
-// a step may grow by this factor at most when steps are spread towards a
-// write time (OpenFOAM's own bound on the growth of deltaT)
-constexpr double maxGrowth = 1.2;
+// targets closer than this many natural steps are approached in equal steps
+constexpr double lookAhead = 2.5;
+
+// an adjustable step may shrink a little from one step to the next; equal
+// steps this much shorter than the natural one are still taken as they are
+constexpr double adjustableMargin = 0.95;
 
 } // namespace
 
@@ -22,7 +25,8 @@ WriteSchedule::WriteSchedule(const Control& control, double startTime)
     adjustTimeStep_(control.adjustTimeStep),
     startTime_(startTime),
     endTime_(control.endTime),
-    interval_(control.writeInterval)
+    interval_(control.writeInterval),
+    naturalStep_(control.deltaT)
 {
     if (control.writeControl == "timeStep")
     {
@@ -55,7 +59,7 @@ long WriteSchedule::writeIndex(double time, double deltaT) const
     return static_cast<long>(std::floor((time - startTime_ + tolerance)/interval_));
 }
 
-double WriteSchedule::stepLimit(double time, double lastDeltaT) const
+double WriteSchedule::stepLimit(double time) const
 {
     double target = endTime_;
     if (mode_ == Mode::adjustableRunTime && adjustTimeStep_)
@@ -63,18 +67,31 @@ double WriteSchedule::stepLimit(double time, double lastDeltaT) const
         target = std::min(target, startTime_ + static_cast<double>(lastIndex_ + 1)*interval_);
     }
     const double remaining = target - time;
-    if (!(lastDeltaT > 0) || remaining <= 0)
+    if (!(naturalStep_ > 0) || remaining <= 0)
     {
         return std::max(remaining, 0.0);
     }
-    // equal steps of at most maxGrowth*lastDeltaT; the tolerance keeps a
-    // remainder of exactly k steps (up to rounding) at k steps
-    const double steps = std::max(1.0, std::ceil(remaining/(maxGrowth*lastDeltaT) - 1e-9));
+    if (remaining > lookAhead*naturalStep_)
+    {
+        return remaining;   // far from it: the solver's own step stands
+    }
+    const double step = (adjustTimeStep_ ? adjustableMargin : 1.0)*naturalStep_;
+    // the tolerance keeps a remainder of exactly k steps at k steps
+    const double steps = std::max(1.0, std::ceil(remaining/step - 1e-9));
     return remaining/steps;
 }
 
-bool WriteSchedule::reached(double time, double deltaT, long stepsDone)
+bool WriteSchedule::afterStep(double time, double deltaT, double limit, long stepsDone)
 {
+    if (deltaT < limit*(1 - 1e-12))
+    {
+        naturalStep_ = deltaT;   // the solver's own choice
+    }
+    else
+    {
+        naturalStep_ = std::max(naturalStep_, deltaT);   // it might have gone further
+    }
+
     if (mode_ == Mode::timeStep)
     {
         const long every = std::max(1L, std::lround(interval_));

@@ -6,6 +6,11 @@
 // adjustableRunTime also shortens steps, when the time step is adjustable,
 // so that each write time is hit exactly. Every run ends exactly at endTime.
 //
+// Within a few steps of such a target the remaining time is cut into equal
+// steps no longer than the solver's own recent step, so that the solver
+// takes them as they are and no sliver of a step is left (a very short
+// step would inflate the (n* - n0)/dt^2 source of the pressure equation).
+//
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -19,14 +24,13 @@ class WriteSchedule
 public:
     WriteSchedule(const Control& control, double startTime);
 
-    // Longest next step: reaches endTime or (adjustableRunTime) the next
-    // write time exactly, spread over equal steps so that no sliver of a
-    // step is left; lastDeltaT is the step just taken.
-    double stepLimit(double time, double lastDeltaT) const;
+    // The longest next step from time (the solver's maxStep)
+    double stepLimit(double time) const;
 
-    // After a step of deltaT that ended at time (stepsDone since the start):
-    // is this a write time? Call once per step, in order.
-    bool reached(double time, double deltaT, long stepsDone);
+    // After a step of deltaT, taken with stepLimit = limit, that ended at
+    // time (stepsDone since the start): is this a write time? Call once per
+    // step, in order.
+    bool afterStep(double time, double deltaT, double limit, long stepsDone);
 
     bool finished(double time) const;
 
@@ -43,6 +47,7 @@ private:
     double endTime_;
     double interval_;
     long lastIndex_ = 0;
+    double naturalStep_;    // the last step the solver chose itself
 };
 
 } // namespace mps

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib> // EXPERIMENT
 
 namespace mps
 {
@@ -150,8 +149,7 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
             continue;
         }
         double pMin = p[i];
-        static const int form = std::getenv("GRADFORM") ? std::atoi(std::getenv("GRADFORM")) : 0; // EXPERIMENT
-        if (form == 0) forNeighbours(particles, neighbours, i, model.radius, sources,
+        forNeighbours(particles, neighbours, i, model.radius, sources,
             [&](std::size_t j, double, double, double, double)
             {
                 pMin = std::min(pMin, p[j]);
@@ -160,7 +158,7 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
         forNeighbours(particles, neighbours, i, model.radius, sources,
             [&](std::size_t j, double dx, double dy, double dz, double r2)
             {
-                const double s = (form == 1 ? p[j] + p[i] : p[j] - pMin)/r2*kernelWeight(std::sqrt(r2), model.radius);
+                const double s = (p[j] - pMin)/r2*kernelWeight(std::sqrt(r2), model.radius);
                 gx += s*dx;
                 gy += s*dy;
                 gz += s*dz;

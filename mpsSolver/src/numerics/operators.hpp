@@ -92,15 +92,7 @@ void velocityLaplacian(const Particles& particles, const NeighbourList& neighbou
 // eq. (5) in the form
 //   <grad p>_i = D/n0 sum_j (p_j - p_min,i) (r_j - r_i)/|r_ij|^2 W(r_ij),
 // p_min,i the least pressure among i and its neighbours (within the radius,
-// of a source type). Chosen over the paper's (p_j + p_i) because it is
-// exactly zero for a constant field whatever the neighbourhood, and its
-// pairwise forces are always repulsive, which resists particle clustering.
-// Known bias: where the neighbourhood is not symmetric (free surface, wall,
-// disordered particles) it adds (p_i - p_min,i) D/n0 sum_j e_ij W/|r_ij|,
-// which pushes i away from the side with neighbours; the (p_j + p_i) form
-// adds 2 p_i times the same sum, i.e. the full pressure level instead of
-// the local pressure difference. On a symmetric lattice neighbourhood both
-// are exact for a linear field.
+// of a source type). GRADIENT-DOC
 void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
                       const GradientModel& model, const std::vector<double>& p,
                       TypeMask targets, TypeMask sources, VectorField& out);

@@ -73,6 +73,12 @@ struct PressureSource
     double deltaT = 0;
     double sourceBlending = 0.01;           // gamma
     double n0 = 0;                          // at numberDensityRadius
+    // The density term acts only where n* >= this (the upper free-surface
+    // threshold beta2 n0): below it the neighbourhood is incomplete near the
+    // free surface, n* < n0 is not an expansion, and the term would put a
+    // suction of order gamma rho/dt^2 (1 - n*/n0) l0^2 there (hundreds of
+    // pascals for a 5 mm spacing at dt = 1e-4 s).
+    double densityTermThreshold = 0;
     const std::vector<double>* divergence = nullptr;     // <div u*>_i
     const std::vector<double>* numberDensity = nullptr;  // n*_i
 };

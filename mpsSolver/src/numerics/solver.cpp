@@ -7,6 +7,7 @@
 #include "surfaceDetection.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,6 +53,7 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     deltaT_(caseDescription.control.deltaT)
 {
     checkParticles(particles_);
+    dynamicPressure_.resize(particles_.size());
     if (!(case_.water.rho > 0) || case_.water.nu < 0)
     {
         throw std::invalid_argument("transportProperties: rho must be positive, nu not negative");
@@ -251,12 +253,34 @@ StepReport Solver::advance(double maxStep)
     source.deltaT = dt;
     source.sourceBlending = case_.numerics.sourceBlending;
     source.n0 = reference_.n0;
+    source.densityTermThreshold = case_.numerics.surfaceUpperThreshold*reference_.n0;
     source.divergence = &divergence_;
     source.numberDensity = &p.numberDensity;
     diagnostics_.pressure = pressure_.solve(p, neighbours_, laplacianModel_, source, p.p);
 
     // 7. correction; dummies carry no pressure and are left out of the gradient
-    pressureGradient(p, neighbours_, gradientModel_, p.p, fluidOnly, pressureCarriers, work_);
+    const double rho = case_.water.rho;
+    const bool split = !std::getenv("NOSPLIT");
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        dynamicPressure_[i] = p.p[i] - (split ? rho*(g[0]*p.x[i] + g[1]*p.y[i] + g[2]*p.z[i]) : 0.0);
+    }
+    pressureGradient(p, neighbours_, gradientModel_, dynamicPressure_, fluidOnly, pressureCarriers, work_);
+    const double n0 = reference_.n0;
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        if (!split || p.type[i] != ParticleType::fluid) continue;
+        static const double lo = std::getenv("SLO") ? std::atof(std::getenv("SLO")) : 0.3;
+        static const double hi = std::getenv("SHI") ? std::atof(std::getenv("SHI")) : 0.6;
+        const double support = std::clamp((p.numberDensity[i]/n0 - lo)/(hi - lo), 0.0, 1.0);
+        work_.x[i] += support*rho*g[0];
+        work_.y[i] += support*rho*g[1];
+        work_.z[i] += support*rho*g[2];
+    }
     const double factor = dt/case_.water.rho;
     const bool planar = case_.tank.dimension == 2;
     #pragma omp parallel for schedule(static)

@@ -115,6 +115,7 @@ private:
     std::vector<double> xBuilt_, yBuilt_, zBuilt_;
     VectorField work_;
     std::vector<double> divergence_;
+    std::vector<double> dynamicPressure_;
     StepDiagnostics diagnostics_;
 };
 

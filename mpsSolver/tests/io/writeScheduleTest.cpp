@@ -25,15 +25,15 @@ Trace simulate(const Control& control, double start, double wanted)
     WriteSchedule schedule(control, start);
     Trace run;
     double t = start;
-    double dt = control.deltaT;
     long n = 0;
     while (!schedule.finished(t))
     {
-        dt = std::min(wanted, schedule.stepLimit(t, dt));
+        const double limit = schedule.stepLimit(t);
+        const double dt = std::min(wanted, limit);
         t += dt;
         ++n;
         run.steps.push_back(dt);
-        if (schedule.reached(t, dt, n))
+        if (schedule.afterStep(t, dt, limit, n))
         {
             run.writes.push_back(t);
         }
@@ -70,7 +70,7 @@ TEST(writeSchedule, adjustableRunTimeHitsEveryWriteTimeExactly)
         EXPECT_NEAR(run.writes[k], 0.1*static_cast<double>(k + 1), 1e-14);
     }
     EXPECT_NEAR(run.end, 1, 1e-14);
-    // steps are spread, never a sliver: at least a third of the wanted step
+    // steps are spread, never a sliver
     for (const double dt : run.steps)
     {
         EXPECT_GT(dt, 0.01);
@@ -113,19 +113,42 @@ TEST(writeSchedule, runTimeWritesAtTheNearestStep)
 
 TEST(writeSchedule, fixedStepsIgnoreWriteTimesAndSpreadTheLastOnes)
 {
-    // not adjustable: steps of 0.03 until the end, whose remainder of 0.04
-    // is taken as two equal steps rather than 0.03 and a sliver
+    // not adjustable: steps of 0.03 until the end, whose remainder of 0.07
+    // is taken as three equal steps rather than 0.03, 0.03 and a sliver
     Control c = control("adjustableRunTime", 0.1, false);
     c.deltaT = 0.03;
     const Trace run = simulate(c, 0, 0.03);
     ASSERT_EQ(run.steps.size(), 34u);
-    for (std::size_t i = 0; i < 32; ++i)
+    for (std::size_t i = 0; i < 31; ++i)
     {
         EXPECT_DOUBLE_EQ(run.steps[i], 0.03);
     }
-    EXPECT_NEAR(run.steps[32], 0.02, 1e-12);
-    EXPECT_NEAR(run.steps[33], 0.02, 1e-12);
+    for (std::size_t i = 31; i < 34; ++i)
+    {
+        EXPECT_NEAR(run.steps[i], 0.07/3, 1e-12);
+    }
     EXPECT_NEAR(run.end, 1, 1e-14);
+}
+
+TEST(writeSchedule, aSolverThatShrinksItsStepLeavesNoSliver)
+{
+    // the solver's own step falls by 8 % a step, as in an impact
+    Control c = control("adjustableRunTime", 0.1, true);
+    WriteSchedule schedule(c, 0);
+    double t = 0;
+    double wanted = 0.02;
+    long n = 0;
+    double shortest = 1;
+    while (!schedule.finished(t) && t < 0.25)
+    {
+        const double limit = schedule.stepLimit(t);
+        const double dt = std::min(wanted, limit);
+        t += dt;
+        shortest = std::min(shortest, dt/wanted);
+        schedule.afterStep(t, dt, limit, ++n);
+        wanted *= 0.92;
+    }
+    EXPECT_GT(shortest, 0.3);
 }
 
 TEST(writeSchedule, rejectsUnknownControls)

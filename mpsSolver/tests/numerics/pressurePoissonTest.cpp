@@ -46,7 +46,14 @@ TEST(PressurePoisson, SolutionSatisfiesTheDiscreteLaplacian)
     PressureSolverSettings settings;
     settings.tolerance = 1e-12;
     PressurePoisson ppe(settings);
-    PressureSource source{rho, dt, gamma, ref.n0, &div, &density};
+    PressureSource source;
+    source.rho = rho;
+    source.deltaT = dt;
+    source.sourceBlending = gamma;
+    source.n0 = ref.n0;
+    source.densityTermThreshold = 0;  // everywhere, as the check below
+    source.divergence = &div;
+    source.numberDensity = &density;
     std::vector<double> pressure(p.size(), 0.0);
     const LaplacianModel model = LaplacianModel::from(ref);
     const PressureSolveReport report = ppe.solve(p, nb.list, model, source, pressure);

@@ -346,7 +346,10 @@ void Foam::functionObjects::tankProbes::attach(const dictionary& dict)
                 (
                     toFoam
                     (
-                        state.rotateToTank(toTankKinematics(Sf[facei]/mag(Sf[facei])))
+                        state.rotateToTank
+                        (
+                            toTankKinematics(Sf[facei]/mag(Sf[facei]))
+                        )
                     )
                 );
                 const bool own =
@@ -491,7 +494,11 @@ bool Foam::functionObjects::tankProbes::read(const dictionary& dict)
     }
 
     const label precision =
-        dict.getOrDefault<label>("writePrecision", IOstream::defaultPrecision());
+        dict.getOrDefault<label>
+        (
+            "writePrecision",
+            IOstream::defaultPrecision()
+        );
     if (precision < 1)
     {
         FatalIOErrorInFunction(dict)

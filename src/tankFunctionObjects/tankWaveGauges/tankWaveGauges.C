@@ -274,7 +274,10 @@ void Foam::functionObjects::tankWaveGauges::searchAll(const dictionary& dict)
 
     forAll(names_, gaugei)
     {
-        const point a(toFoam(state.transform(toTankKinematics(bases_[gaugei]))));
+        const point a
+        (
+            toFoam(state.transform(toTankKinematics(bases_[gaugei])))
+        );
         cells_[gaugei] = search(a, e, L);
 
         scalar inside = 0;
@@ -290,7 +293,10 @@ void Foam::functionObjects::tankWaveGauges::searchAll(const dictionary& dict)
 
         if (inside < 1e-6*L)
         {
-            FatalIOErrorInFunction(dict.subDict("gauges").subDict(names_[gaugei]))
+            FatalIOErrorInFunction
+            (
+                dict.subDict("gauges").subDict(names_[gaugei])
+            )
                 << "gauge '" << names_[gaugei] << "' of " << type() << " '"
                 << name() << "' at "
                 << tankSensorFiles::text(given_[gaugei]).c_str()
@@ -388,7 +394,11 @@ bool Foam::functionObjects::tankWaveGauges::read(const dictionary& dict)
     }
 
     const label precision =
-        dict.getOrDefault<label>("writePrecision", IOstream::defaultPrecision());
+        dict.getOrDefault<label>
+        (
+            "writePrecision",
+            IOstream::defaultPrecision()
+        );
     if (precision < 1)
     {
         FatalIOErrorInFunction(dict)

@@ -38,10 +38,13 @@ Foam::tankFrame::tankFrame(const Time& runTime)
     (
         frameTypeNames.getOrDefault("frame", dict_, frameType::movingMesh)
     ),
+    velocityFromFlux_(dict_.getOrDefault<bool>("velocityFromFlux", true)),
     law_(runTime)
 {
     Info<< "Frame: " << frameTypeNames[type_]
-        << ", tank motion: " << law_.type() << nl << endl;
+        << ", tank motion: " << law_.type()
+        << ", cell velocity from face fluxes: "
+        << (velocityFromFlux_ ? "yes" : "no") << nl << endl;
 }
 
 

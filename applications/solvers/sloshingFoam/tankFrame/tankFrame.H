@@ -10,6 +10,7 @@ Description
     sloshingProperties:
     \verbatim
     frame   movingMesh;     // movingMesh (default) | tankFixed
+    velocityFromFlux yes;   // cell velocity from the face fluxes (default)
     \endverbatim
 
     - movingMesh: the mesh moves with the tank motion of constant/
@@ -79,6 +80,10 @@ private:
 
         frameType type_;
 
+        //- Reconstruct the cell velocity from the face fluxes after each
+        //  pressure correction (see UfromFlux.H)
+        bool velocityFromFlux_;
+
         //- The tank motion, from constant/dynamicMeshDict
         tankMotionLaw law_;
 
@@ -110,6 +115,12 @@ public:
         bool tankFixed() const
         {
             return type_ == frameType::tankFixed;
+        }
+
+        //- Cell velocity from the face fluxes?
+        bool velocityFromFlux() const
+        {
+            return velocityFromFlux_;
         }
 
         //- The motion law

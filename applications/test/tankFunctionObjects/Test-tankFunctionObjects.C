@@ -1,0 +1,490 @@
+/*---------------------------------------------------------------------------*\
+    sloshing: VOF (OpenFOAM) and improved-MPS solvers for tank sloshing
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Application
+    Test-tankFunctionObjects
+
+Description
+    Unit tests of libtankFunctionObjects on a 3D box tank, 0.4 x 0.2 x 0.3 m
+    in cells of 0.1 m (made by Debian's blockMesh in a scratch case):
+
+    - a wave gauge integrates the cell values exactly, also when its line
+      runs along a cell edge (two face planes) or on the wall;
+    - on a mesh pitched by 10 degrees (function objects constructed there,
+      as at a restart) gauges read the same and sensors find the same faces
+      and report their moved centres;
+    - a sensor disc averages the faces of its wall within D/2, and p is
+      written as p - pRef;
+    - a second run from the same time writes to <time>_1;
+    - bad input is a FatalIOError naming the patch, sensor or keyword.
+
+\*---------------------------------------------------------------------------*/
+
+#include "tankProbes.H"
+#include "tankWaveGauges.H"
+#include "tankMotionLaw.H"
+#include "foamMotionSource.H"
+#include "fvMesh.H"
+#include "volFields.H"
+#include "zeroGradientFvPatchFields.H"
+#include "calculatedFvPatchFields.H"
+#include "IStringStream.H"
+#include "IFstream.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace Foam;
+
+namespace
+{
+
+const char* const header =
+    "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n";
+
+void writeText(const fileName& file, const std::string& object,
+    const std::string& text)
+{
+    mkDir(file.path());
+    std::ofstream os(file);
+    char buf[256];
+    std::snprintf(buf, sizeof buf, header, object.c_str());
+    os << buf << text;
+}
+
+// The numbers of the last data row of a probes-layout file
+std::vector<double> lastRow(const fileName& file)
+{
+    std::ifstream is(file);
+    std::string line, last;
+    while (std::getline(is, line))
+    {
+        if (!line.empty() && line[0] != '#')
+        {
+            last = line;
+        }
+    }
+    for (char& c : last)
+    {
+        if (c == '(' || c == ')')
+        {
+            c = ' ';
+        }
+    }
+    std::istringstream ss(last);
+    std::vector<double> values;
+    double v;
+    while (ss >> v)
+    {
+        values.push_back(v);
+    }
+    return values;
+}
+
+
+class tankFunctionObjectsTest
+:
+    public ::testing::Test
+{
+protected:
+
+    fileName root_;
+    fileName case_;
+    autoPtr<Time> runTime_;
+    autoPtr<fvMesh> mesh_;
+    autoPtr<volScalarField> alpha_;
+    autoPtr<volScalarField> p_;
+
+    void SetUp() override
+    {
+        FatalError.throwExceptions();
+        FatalIOError.throwExceptions();
+
+        root_ = fileName("/tmp")/("Test-tankFunctionObjects-" + name(pid()));
+        case_ = root_/"box";
+
+        writeText(case_/"system/controlDict", "controlDict",
+            "application none; startFrom startTime; startTime 0;"
+            " stopAt endTime; endTime 1; deltaT 0.01; writeControl timeStep;"
+            " writeInterval 100; writePrecision 15;\n");
+        writeText(case_/"system/fvSchemes", "fvSchemes",
+            "ddtSchemes { default Euler; } gradSchemes { default Gauss linear; }"
+            " divSchemes { default none; } laplacianSchemes { default none; }"
+            " interpolationSchemes { default linear; }"
+            " snGradSchemes { default corrected; }\n");
+        writeText(case_/"system/fvSolution", "fvSolution",
+            "solvers {} PIMPLE { pRefValue 1e5; }\n");
+        writeText(case_/"system/blockMeshDict", "blockMeshDict",
+            "vertices ((0 0 0) (0.4 0 0) (0.4 0.2 0) (0 0.2 0)"
+            " (0 0 0.3) (0.4 0 0.3) (0.4 0.2 0.3) (0 0.2 0.3));"
+            " blocks (hex (0 1 2 3 4 5 6 7) (4 2 3) simpleGrading (1 1 1));"
+            " boundary ( walls { type wall; faces ((0 4 7 3) (1 2 6 5)"
+            " (0 3 2 1) (4 5 6 7) (0 1 5 4) (3 7 6 2)); } );\n");
+        setStatic();
+
+        ASSERT_EQ
+        (
+            Foam::system("blockMesh -case " + case_ + " > /dev/null 2>&1"),
+            0
+        );
+
+        runTime_.reset(new Time(Time::controlDictName, root_, "box"));
+        mesh_.reset
+        (
+            new fvMesh
+            (
+                IOobject
+                (
+                    polyMesh::defaultRegion,
+                    runTime_->timeName(),
+                    *runTime_,
+                    IOobject::MUST_READ
+                )
+            )
+        );
+
+        // Water to z = 0.1, then a cell layer 40 % full: surface at 0.14
+        alpha_.reset
+        (
+            new volScalarField
+            (
+                IOobject("alpha.water", runTime_->timeName(), *mesh_),
+                *mesh_,
+                dimensionedScalar(dimless, Zero),
+                zeroGradientFvPatchScalarField::typeName
+            )
+        );
+        forAll(mesh_->C(), celli)
+        {
+            const scalar z = mesh_->C()[celli].z();
+            alpha_->primitiveFieldRef()[celli] =
+                (z < 0.1) ? 1.0 : (z < 0.2 ? 0.4 : 0.0);
+        }
+        alpha_->correctBoundaryConditions();
+
+        // A "pressure" equal to 1e5 + the tank-frame y of each face
+        p_.reset
+        (
+            new volScalarField
+            (
+                IOobject("p", runTime_->timeName(), *mesh_),
+                *mesh_,
+                dimensionedScalar(dimPressure, Zero),
+                calculatedFvPatchScalarField::typeName
+            )
+        );
+        setPressure(tankKinematics::State());
+    }
+
+    void TearDown() override
+    {
+        p_.clear();
+        alpha_.clear();
+        mesh_.clear();
+        runTime_.clear();
+        rmDir(root_, true);
+    }
+
+    void setStatic()
+    {
+        writeText(case_/"constant/dynamicMeshDict", "dynamicMeshDict",
+            "dynamicFvMesh staticFvMesh;\n");
+    }
+
+    void setPitch()
+    {
+        writeText(case_/"constant/dynamicMeshDict", "dynamicMeshDict",
+            "dynamicFvMesh dynamicMotionSolverFvMesh; motionSolver solidBody;"
+            " solidBodyMotionFunction pitchMotion; pitchMotionCoeffs"
+            " { origin (0.2 0.1 0.15); axis (0 1 0); amplitude 10;"
+            " frequency 1; }\n");
+    }
+
+    void setPressure(const tankKinematics::State& state)
+    {
+        for (fvPatchScalarField& pf : p_->boundaryFieldRef())
+        {
+            const vectorField Cf(pf.patch().Cf());
+            forAll(pf, facei)
+            {
+                pf[facei] =
+                    1e5 + state.toTankFrame(toTankKinematics(Cf[facei])).y;
+            }
+        }
+    }
+
+    // Pitch the mesh to the law's position at t = 0.25 s (10 degrees)
+    tankKinematics::State pitch()
+    {
+        setPitch();
+        runTime_->setTime(0.25, 25);
+        const tankMotionLaw law(*runTime_);
+        const tankKinematics::State state(law.state(runTime_->value()));
+        EXPECT_NEAR(state.R.xx, std::cos(tankKinematics::degToRad(10.0)), 1e-12);
+
+        pointField points(mesh_->points());
+        for (point& p : points)
+        {
+            p = toFoam(state.transform(toTankKinematics(p)));
+        }
+        mesh_->movePoints(points);
+        setPressure(state);
+        return state;
+    }
+
+    static dictionary dict(const std::string& text)
+    {
+        IStringStream is(text);
+        return dictionary(is);
+    }
+
+    fileName output(const word& fo, const word& file) const
+    {
+        return case_/"postProcessing"/fo/runTime_->timeName()/file;
+    }
+
+    // Elevations written by a tankWaveGauges with these gauges
+    std::vector<double> gauges(const word& name)
+    {
+        functionObjects::tankWaveGauges fo
+        (
+            name,
+            *runTime_,
+            dict
+            (
+                "stillLevel 0.1; gauges {"
+                " G1 { location (0.1 0.1); }"        // a cell edge
+                " G2 { location (0.25 0.05 7); }"    // a cell centre
+                " G3 { location (0 0.05); }"         // on the wall
+                " }"
+            )
+        );
+        fo.execute();
+        fo.write();
+        return lastRow(output(name, "elevation"));
+    }
+
+    // The message of the FatalIOError a tankProbes dictionary raises
+    std::string probesError(const std::string& text)
+    {
+        try
+        {
+            functionObjects::tankProbes fo("bad", *runTime_, dict(text));
+        }
+        catch (const IOerror& err)
+        {
+            return err.message();
+        }
+        return "no error";
+    }
+};
+
+
+TEST_F(tankFunctionObjectsTest, gaugeIntegratesCellValuesExactly)
+{
+    const std::vector<double> row(gauges("gaugesAtRest"));
+    ASSERT_EQ(row.size(), 4u);
+    for (int g = 1; g <= 3; ++g)
+    {
+        EXPECT_NEAR(row[g], 0.04, 1e-14) << "gauge " << g;
+    }
+}
+
+
+TEST_F(tankFunctionObjectsTest, gaugeTiltsWithThePitchedTank)
+{
+    pitch();
+    const std::vector<double> row(gauges("gaugesPitched"));
+    ASSERT_EQ(row.size(), 4u);
+    EXPECT_DOUBLE_EQ(row[0], 0.25);
+    for (int g = 1; g <= 3; ++g)
+    {
+        EXPECT_NEAR(row[g], 0.04, 1e-12) << "gauge " << g;
+    }
+}
+
+
+TEST_F(tankFunctionObjectsTest, sensorsFindTheirFacesOnAMovedMesh)
+{
+    const tankKinematics::State state(pitch());
+
+    functionObjects::tankProbes fo
+    (
+        "moved",
+        *runTime_,
+        dict
+        (
+            "fields (p alpha.water); patches (walls); sensors {"
+            " P1 { location (0 0.05 0.06); }"     // face (0 0.05 0.05)
+            " P2 { location (0.35 0.2 0.28); }"   // face (0.35 0.2 0.25)
+            " }"
+        )
+    );
+    fo.write();
+
+    const std::vector<double> centres(lastRow(output("moved", "faceCentres")));
+    ASSERT_EQ(centres.size(), 7u);
+    const point expected[2] = {point(0, 0.05, 0.05), point(0.35, 0.2, 0.25)};
+    for (label i = 0; i < 2; ++i)
+    {
+        const point x(toFoam(state.transform(toTankKinematics(expected[i]))));
+        const point got(centres[1 + 3*i], centres[2 + 3*i], centres[3 + 3*i]);
+        EXPECT_LT(mag(got - x), 1e-12) << "sensor " << i;
+    }
+
+    // p - pRefValue of fvSolution: the tank-frame y of the face
+    const std::vector<double> p(lastRow(output("moved", "p")));
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_NEAR(p[1], 0.05, 1e-9);
+    EXPECT_NEAR(p[2], 0.2, 1e-9);
+
+    const std::vector<double> alpha(lastRow(output("moved", "alpha.water")));
+    ASSERT_EQ(alpha.size(), 3u);
+    EXPECT_DOUBLE_EQ(alpha[1], 1.0);
+    EXPECT_DOUBLE_EQ(alpha[2], 0.0);
+}
+
+
+TEST_F(tankFunctionObjectsTest, discAveragesItsWallOnly)
+{
+    // Left wall faces within 0.125 of (0 0.05 0.15) in the wall's plane:
+    // (y z) = (0.05 0.05), (0.05 0.15), (0.05 0.25), (0.15 0.15); the
+    // bottom, lid and side walls are not in the disc
+    functionObjects::tankProbes fo
+    (
+        "disc",
+        *runTime_,
+        dict
+        (
+            "fields (p); patches (walls); sensorDiameter 0.25; pRef 100001;"
+            " sensors { D1 { location (0 0.05 0.15); } }"
+        )
+    );
+    fo.write();
+
+    const std::vector<double> p(lastRow(output("disc", "p")));
+    ASSERT_EQ(p.size(), 2u);
+    EXPECT_NEAR(p[1], (0.05 + 0.05 + 0.05 + 0.15)/4 - 1, 1e-9);
+}
+
+
+TEST_F(tankFunctionObjectsTest, secondRunFromTheSameTimeDoesNotOverwrite)
+{
+    const dictionary d
+    (
+        dict("fields (p); patches (walls); sensors { P1 { location (0 0 0); } }")
+    );
+    {
+        functionObjects::tankProbes fo("again", *runTime_, d);
+        fo.write();
+    }
+    {
+        functionObjects::tankProbes fo("again", *runTime_, d);
+        fo.write();
+        fo.write();
+    }
+    const fileName base(case_/"postProcessing"/"again");
+    EXPECT_TRUE(isFile(base/"0"/"p"));
+    EXPECT_TRUE(isFile(base/"0_1"/"p"));
+
+    label rows0 = 0, rows1 = 0;
+    string line;
+    for (IFstream is(base/"0"/"p"); is.getLine(line); )
+    {
+        rows0 += (line.size() && line[0] != '#');
+    }
+    for (IFstream is(base/"0_1"/"p"); is.getLine(line); )
+    {
+        rows1 += (line.size() && line[0] != '#');
+    }
+    EXPECT_EQ(rows0, 1);
+    EXPECT_EQ(rows1, 2);
+}
+
+
+TEST_F(tankFunctionObjectsTest, badInputIsAFatalIOErrorNamingIt)
+{
+    EXPECT_NE
+    (
+        probesError("patches (lid); sensors { P1 { location (0 0 0); } }")
+            .find("unknown patch 'lid'"),
+        std::string::npos
+    );
+    EXPECT_NE
+    (
+        probesError
+        (
+            "patches (walls); sensors { P9 { location (0.2 0.1 0.15); } }"
+        ).find("sensor 'P9'"),
+        std::string::npos
+    );
+    EXPECT_NE
+    (
+        probesError
+        (
+            "fields (p q); patches (walls);"
+            " sensors { P1 { location (0 0 0); } }"
+        ).find("unknown field 'q'"),
+        std::string::npos
+    );
+    EXPECT_NE
+    (
+        probesError
+        (
+            "patches (walls); sensors { P1 { location (0 0 0); size 2; } }"
+        ).find("unknown keyword 'size' in sensor 'P1'"),
+        std::string::npos
+    );
+    EXPECT_NE
+    (
+        probesError("patches (walls); sensors { }").find("no sensor"),
+        std::string::npos
+    );
+    EXPECT_NE
+    (
+        probesError("sensors { P1 { location (0 0 0); } }").find("patches"),
+        std::string::npos
+    );
+
+    try
+    {
+        functionObjects::tankWaveGauges fo
+        (
+            "badGauges",
+            *runTime_,
+            dict("stillLevel 0.1; gauges { G7 { location (0.5 0.1); } }")
+        );
+        FAIL() << "no error for a gauge outside the tank";
+    }
+    catch (const IOerror& err)
+    {
+        EXPECT_NE(err.message().find("gauge 'G7'"), std::string::npos);
+    }
+
+    try
+    {
+        functionObjects::tankWaveGauges fo
+        (
+            "badGauges",
+            *runTime_,
+            dict("gauges { G1 { location (0.1 0.1); } }")
+        );
+        FAIL() << "no error without stillLevel or system/tankDict";
+    }
+    catch (const IOerror& err)
+    {
+        EXPECT_NE(err.message().find("'stillLevel'"), std::string::npos);
+    }
+}
+
+} // End anonymous namespace
+
+
+// ************************************************************************* //
