@@ -11,9 +11,11 @@ Description
 
     - a wave gauge integrates the cell values exactly, also when its line
       runs along a cell edge (two face planes) or on the wall;
-    - on a mesh pitched by 10 degrees (function objects constructed there,
-      as at a restart) gauges read the same and sensors find the same faces
-      and report their moved centres;
+    - on a mesh pitched by 10 degrees by the solid-body motion solver
+      (function objects constructed there, as at a restart) gauges read the
+      same and sensors find the same faces and report their moved centres;
+    - with the law in dynamicMeshDict but a staticFvMesh (sloshingFoam's
+      tank-fixed frame) the sensors stay as built;
     - a sensor disc averages the faces of its wall within D/2, and p is
       written as p - pRef;
     - a second run from the same time writes to <time>_1;
@@ -25,7 +27,8 @@ Description
 #include "tankWaveGauges.H"
 #include "tankMotionLaw.H"
 #include "foamMotionSource.H"
-#include "fvMesh.H"
+#include "dynamicFvMesh.H"
+#include "staticFvMesh.H"
 #include "volFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
@@ -98,7 +101,7 @@ protected:
     fileName root_;
     fileName case_;
     autoPtr<Time> runTime_;
-    autoPtr<fvMesh> mesh_;
+    autoPtr<dynamicFvMesh> mesh_;
     autoPtr<volScalarField> alpha_;
     autoPtr<volScalarField> p_;
 
@@ -136,19 +139,31 @@ protected:
         );
 
         runTime_.reset(new Time(Time::controlDictName, root_, "box"));
-        mesh_.reset
+        makeMesh(false);
+    }
+
+    // The mesh (dynamicMeshDict selects it) or a staticFvMesh, and fields
+    void makeMesh(const bool forceStatic)
+    {
+        p_.clear();
+        alpha_.clear();
+        mesh_.clear();
+
+        const IOobject io
         (
-            new fvMesh
-            (
-                IOobject
-                (
-                    polyMesh::defaultRegion,
-                    runTime_->timeName(),
-                    *runTime_,
-                    IOobject::MUST_READ
-                )
-            )
+            polyMesh::defaultRegion,
+            runTime_->timeName(),
+            *runTime_,
+            IOobject::MUST_READ
         );
+        if (forceStatic)
+        {
+            mesh_.reset(new staticFvMesh(io));
+        }
+        else
+        {
+            mesh_ = dynamicFvMesh::New(io);
+        }
 
         // Water to z = 0.1, then a cell layer 40 % full: surface at 0.14
         alpha_.reset
@@ -202,6 +217,7 @@ protected:
     {
         writeText(case_/"constant/dynamicMeshDict", "dynamicMeshDict",
             "dynamicFvMesh dynamicMotionSolverFvMesh; motionSolver solidBody;"
+            " motionSolverLibs (\"libfvMotionSolvers.so\");"
             " solidBodyMotionFunction pitchMotion; pitchMotionCoeffs"
             " { origin (0.2 0.1 0.15); axis (0 1 0); amplitude 10;"
             " frequency 1; }\n");
@@ -220,23 +236,27 @@ protected:
         }
     }
 
-    // Pitch the mesh to the law's position at t = 0.25 s (10 degrees)
-    tankKinematics::State pitch()
+    // Pitch the tank to t = 0.25 s (10 degrees): the solid-body motion
+    // solver moves the mesh, or, for the tank-fixed frame, the mesh stays
+    tankKinematics::State pitch(const bool tankFixed = false)
     {
         setPitch();
+        makeMesh(tankFixed);
         runTime_->setTime(0.25, 25);
+        mesh_->update();
+
         const tankMotionLaw law(*runTime_);
         const tankKinematics::State state(law.state(runTime_->value()));
-        EXPECT_NEAR(state.R.xx, std::cos(tankKinematics::degToRad(10.0)), 1e-12);
-
-        pointField points(mesh_->points());
-        for (point& p : points)
-        {
-            p = toFoam(state.transform(toTankKinematics(p)));
-        }
-        mesh_->movePoints(points);
-        setPressure(state);
-        return state;
+        EXPECT_NEAR
+        (
+            state.R.xx, std::cos(tankKinematics::degToRad(10.0)), 1e-12
+        );
+        const tankKinematics::State frame
+        (
+            tankFixed ? tankKinematics::State() : state
+        );
+        setPressure(frame);
+        return frame;
     }
 
     static dictionary dict(const std::string& text)
@@ -349,6 +369,32 @@ TEST_F(tankFunctionObjectsTest, sensorsFindTheirFacesOnAMovedMesh)
     ASSERT_EQ(alpha.size(), 3u);
     EXPECT_DOUBLE_EQ(alpha[1], 1.0);
     EXPECT_DOUBLE_EQ(alpha[2], 0.0);
+}
+
+
+TEST_F(tankFunctionObjectsTest, tankFixedFrameIsTheMesh)
+{
+    // sloshingFoam's tank-fixed frame: the law is in dynamicMeshDict but
+    // the mesh is a staticFvMesh, as built, and so are the sensors
+    pitch(true);
+
+    const std::vector<double> row(gauges("gaugesTankFixed"));
+    ASSERT_EQ(row.size(), 4u);
+    for (int g = 1; g <= 3; ++g)
+    {
+        EXPECT_NEAR(row[g], 0.04, 1e-14) << "gauge " << g;
+    }
+
+    functionObjects::tankProbes fo
+    (
+        "tankFixed",
+        *runTime_,
+        dict("patches (walls); sensors { P1 { location (0 0.05 0.06); } }")
+    );
+    fo.write();
+    const std::vector<double> c(lastRow(output("tankFixed", "faceCentres")));
+    ASSERT_EQ(c.size(), 4u);
+    EXPECT_LT(mag(point(c[1], c[2], c[3]) - point(0, 0.05, 0.05)), 1e-15);
 }
 
 

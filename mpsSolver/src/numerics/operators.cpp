@@ -133,7 +133,8 @@ void velocityLaplacian(const Particles& particles, const NeighbourList& neighbou
 
 void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
                       const GradientModel& model, const std::vector<double>& p,
-                      TypeMask targets, TypeMask sources, VectorField& out)
+                      TypeMask targets, TypeMask sources, VectorField& out,
+                      const std::vector<std::uint8_t>* relative, const std::vector<std::uint8_t>* use)
 {
     const std::size_t n = particles.size();
     out.x.resize(n);
@@ -149,15 +150,17 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
             continue;
         }
         double pMin = p[i];
-        forNeighbours(particles, neighbours, i, model.radius, sources,
+        if (!relative || !(*relative)[i]) forNeighbours(particles, neighbours, i, model.radius, sources,
             [&](std::size_t j, double, double, double, double)
             {
+                if (use && !(*use)[j]) return;
                 pMin = std::min(pMin, p[j]);
             });
         double gx = 0, gy = 0, gz = 0;
         forNeighbours(particles, neighbours, i, model.radius, sources,
             [&](std::size_t j, double dx, double dy, double dz, double r2)
             {
+                if (use && !(*use)[j]) return;
                 const double s = (p[j] - pMin)/r2*kernelWeight(std::sqrt(r2), model.radius);
                 gx += s*dx;
                 gy += s*dy;

@@ -95,7 +95,9 @@ void velocityLaplacian(const Particles& particles, const NeighbourList& neighbou
 // of a source type). GRADIENT-DOC
 void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
                       const GradientModel& model, const std::vector<double>& p,
-                      TypeMask targets, TypeMask sources, VectorField& out);
+                      TypeMask targets, TypeMask sources, VectorField& out,
+                      const std::vector<std::uint8_t>* relative = nullptr,
+                      const std::vector<std::uint8_t>* use = nullptr);
 
 // <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_ij|^2 W(r_ij), of the
 // particles' velocity.

@@ -155,8 +155,9 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
             }
             touchesDirichlet_[static_cast<std::size_t>(r)] = dirichlet ? 1 : 0;
 
-            const double deviation = nStar[i] >= source.densityTermThreshold
-                ? (nStar[i] - source.n0)/source.n0 : 0.0;
+            static const bool comp = std::getenv("COMPONLY") != nullptr;
+            const double deviation = comp ? std::max(0.0, nStar[i] - source.n0)/source.n0 : (nStar[i] >= source.densityTermThreshold
+                ? (nStar[i] - source.n0)/source.n0 : 0.0);
             const double rhs = (1 - gamma)*rho/dt*div[i] - gamma*rho/(dt*dt)*deviation;
             b_[r] = -rhs;
             x_[r] = pOld[i];

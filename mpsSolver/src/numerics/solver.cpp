@@ -267,7 +267,11 @@ StepReport Solver::advance(double maxStep)
         const std::size_t i = static_cast<std::size_t>(ii);
         dynamicPressure_[i] = p.p[i] - (split ? rho*(g[0]*p.x[i] + g[1]*p.y[i] + g[2]*p.z[i]) : 0.0);
     }
-    pressureGradient(p, neighbours_, gradientModel_, dynamicPressure_, fluidOnly, pressureCarriers, work_);
+    static const bool rel = std::getenv("REL") != nullptr;
+    static std::vector<std::uint8_t> use; use.resize(p.size());
+    static const bool dry = std::getenv("DRY") != nullptr;
+    for (size_t i = 0; i < p.size(); ++i) use[i] = !(dry && p.type[i] == ParticleType::wall && p.surface[i]);
+    pressureGradient(p, neighbours_, gradientModel_, dynamicPressure_, fluidOnly, pressureCarriers, work_, rel ? &p.surface : nullptr, &use);
     const double n0 = reference_.n0;
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)

@@ -217,7 +217,7 @@ void Foam::functionObjects::tankProbes::readPRef(const dictionary& dict)
 void Foam::functionObjects::tankProbes::attach(const dictionary& dict)
 {
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-    const tankKinematics::State state(law_.state(time_.value()));
+    const tankKinematics::State state(frame_.state(time_.value()));
     const tensor P(planeProjection());
     const bool twoD = (mesh_.nGeometricD() < 3);
     const label nSensors = names_.size();
@@ -248,7 +248,7 @@ void Foam::functionObjects::tankProbes::attach(const dictionary& dict)
         << tankSensorFiles::text(patchNames_).c_str()
         << ", sensorDiameter " << sensorDiameter_
         << " m; p is written as p - " << pRef_ << " (" << pRefSource_.c_str()
-        << ")" << nl;
+        << "); mesh motion " << frame_.type() << nl;
 
     forAll(names_, sensori)
     {
@@ -429,7 +429,7 @@ Foam::functionObjects::tankProbes::tankProbes
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    law_(runTime),
+    frame_(mesh_),
     fieldNames_(),
     patchNames_(),
     patchIDs_(),

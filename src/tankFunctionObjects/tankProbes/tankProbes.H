@@ -16,9 +16,10 @@ Description
     the listed wall patches. It keeps that face as the mesh moves, so it
     moves with the tank in serial and in parallel. A function object that
     starts at a later time (a restart of a moving case) maps the current
-    face centres back to the tank frame with the case's motion law
-    (tankMotionLaw, from constant/dynamicMeshDict), so it finds the same
-    faces as a run from t = 0. In a 2D case the empty direction is ignored
+    face centres back to the tank frame with the motion of the mesh
+    (tankSensorFrame: the law of constant/dynamicMeshDict when the mesh is
+    a moving dynamicFvMesh, else none), so it finds the same faces as a run
+    from t = 0. In a 2D case the empty direction is ignored
     when measuring distances, so a sensor laid out for the 3D tank sits at
     the same (x, z).
 
@@ -92,7 +93,7 @@ SourceFiles
 
 #include "fvMeshFunctionObject.H"
 #include "tankSensorFiles.H"
-#include "tankMotionLaw.H"
+#include "tankSensorFrame.H"
 #include "volFieldsFwd.H"
 #include "labelPair.H"
 
@@ -113,8 +114,8 @@ class tankProbes
 {
     // Private data
 
-        //- The case's motion law (identity for a static mesh)
-        const tankMotionLaw law_;
+        //- The motion of the mesh (identity when it does not move)
+        const tankSensorFrame frame_;
 
         //- The fields to sample
         wordList fieldNames_;

@@ -250,7 +250,7 @@ Foam::labelList Foam::functionObjects::tankWaveGauges::search
 
 void Foam::functionObjects::tankWaveGauges::searchAll(const dictionary& dict)
 {
-    const tankKinematics::State state(law_.state(time_.value()));
+    const tankKinematics::State state(frame_.state(time_.value()));
     const vector e(toFoam(state.rotateToLab(tankKinematics::Vector(0, 0, 1))));
     const scalar L = zMax_ - zMin_;
 
@@ -322,7 +322,7 @@ Foam::functionObjects::tankWaveGauges::tankWaveGauges
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    law_(runTime),
+    frame_(mesh_),
     fieldName_("alpha.water"),
     zMin_(0),
     zMax_(0),
@@ -411,7 +411,7 @@ bool Foam::functionObjects::tankWaveGauges::read(const dictionary& dict)
     readStillLevel(dict);
 
     // The mesh in the tank frame: default line ends, 2D mid-plane
-    const tankKinematics::State state(law_.state(time_.value()));
+    const tankKinematics::State state(frame_.state(time_.value()));
     boundBox bb;
     for (const point& p : mesh_.points())
     {
@@ -456,7 +456,7 @@ bool Foam::functionObjects::tankWaveGauges::read(const dictionary& dict)
     Info<< type() << ' ' << name() << ": " << names_.size() << " gauges of "
         << fieldName_ << " from z = " << zMin_ << " to " << zMax_
         << ", still level " << stillLevel_ << " (" << stillSource_.c_str()
-        << ")" << nl;
+        << "); mesh motion " << frame_.type() << nl;
     forAll(names_, gaugei)
     {
         Info<< "    " << names_[gaugei] << ' '
@@ -497,7 +497,7 @@ bool Foam::functionObjects::tankWaveGauges::write()
     }
     const scalarField& alpha = alphaPtr->primitiveField();
 
-    const tankKinematics::State state(law_.state(time_.value()));
+    const tankKinematics::State state(frame_.state(time_.value()));
     const vector e(toFoam(state.rotateToLab(tankKinematics::Vector(0, 0, 1))));
     const scalar L = zMax_ - zMin_;
     const label nGauges = names_.size();

@@ -13,9 +13,11 @@ Description
     the still level along vertical lines of the tank frame.
 
     A gauge at tank-frame (x, y) is the line from (x, y, zMin) to
-    (x, y, zMax). At each write it is placed in the lab by the case's motion
-    law (tankMotionLaw from constant/dynamicMeshDict; the identity for a
-    static mesh), so it tilts and moves with the tank, and
+    (x, y, zMax). At each write it is placed in the lab by the motion of
+    the mesh (tankSensorFrame: the law of constant/dynamicMeshDict when the
+    mesh is a moving dynamicFvMesh; the identity for a static mesh and for
+    sloshingFoam's tank-fixed frame), so it tilts and moves with the tank,
+    and
 
         elevation = zEnter + integral of alpha along the line - stillLevel
 
@@ -77,7 +79,7 @@ SourceFiles
 
 #include "fvMeshFunctionObject.H"
 #include "tankSensorFiles.H"
-#include "tankMotionLaw.H"
+#include "tankSensorFrame.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -96,8 +98,8 @@ class tankWaveGauges
 {
     // Private data
 
-        //- The case's motion law (identity for a static mesh)
-        const tankMotionLaw law_;
+        //- The motion of the mesh (identity when it does not move)
+        const tankSensorFrame frame_;
 
         //- Name of the volume-fraction field
         word fieldName_;

@@ -50,21 +50,31 @@ Foam::tankFrame::tankFrame(const Time& runTime)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::tankFrame::tankAxes
-(
-    vector& gApparent,
-    vector& Omega,
-    vector& OmegaDot,
-    vector& centre,
-    const vector& g
-) const
+Foam::tankFrame::frameMotion Foam::tankFrame::motion() const
 {
     const tankKinematics::State s(law_.state(runTime_.value()));
 
-    gApparent = toFoam(s.rotateToTank(toTankKinematics(g) - s.acceleration));
-    Omega = toFoam(s.rotateToTank(s.omega));
-    OmegaDot = toFoam(s.rotateToTank(s.omegaDot));
-    centre = toFoam(s.centre);
+    return frameMotion
+    {
+        dimensionedTensor("R", dimless, toFoam(s.R)),
+        dimensionedVector
+        (
+            "V", dimVelocity, toFoam(s.rotateToTank(s.velocity))
+        ),
+        dimensionedVector
+        (
+            "a", dimAcceleration, toFoam(s.rotateToTank(s.acceleration))
+        ),
+        dimensionedVector
+        (
+            "Omega", dimless/dimTime, toFoam(s.rotateToTank(s.omega))
+        ),
+        dimensionedVector
+        (
+            "OmegaDot", dimless/sqr(dimTime), toFoam(s.rotateToTank(s.omegaDot))
+        ),
+        dimensionedVector("centre", dimLength, toFoam(s.centre))
+    };
 }
 
 
@@ -140,18 +150,17 @@ void Foam::tankFrame::updateGh
     surfaceScalarField& ghf
 ) const
 {
-    vector gApparent, Omega, OmegaDot, centre;
-    tankAxes(gApparent, Omega, OmegaDot, centre, g.value());
-
+    const frameMotion m(motion());
     const fvMesh& mesh = gh.mesh();
-    const dimensionedVector gA("gApparent", g.dimensions(), gApparent);
-    const dimensionedVector W("Omega", dimless/dimTime, Omega);
-    const dimensionedVector c("centre", dimLength, centre);
+
+    // Apparent gravity in tank axes: R^T g - a
+    const dimensionedVector gA((m.R.T() & g) - m.a);
 
     // -grad(gh) = -(apparent gravity) + Omega x (Omega x r): the apparent
     // gravity and the centrifugal acceleration as one potential
-    gh = (gA & mesh.C()) + 0.5*magSqr(W ^ (mesh.C() - c)) - ghRef;
-    ghf = (gA & mesh.Cf()) + 0.5*magSqr(W ^ (mesh.Cf() - c)) - ghRef;
+    gh = (gA & mesh.C()) + 0.5*magSqr(m.Omega ^ (mesh.C() - m.centre)) - ghRef;
+    ghf =
+        (gA & mesh.Cf()) + 0.5*magSqr(m.Omega ^ (mesh.Cf() - m.centre)) - ghRef;
 }
 
 
@@ -161,42 +170,26 @@ Foam::tmp<Foam::volVectorField> Foam::tankFrame::inertialForce
     const volVectorField& U
 ) const
 {
-    vector gApparent, Omega, OmegaDot, centre;
-    tankAxes(gApparent, Omega, OmegaDot, centre, vector::zero);
-
+    const frameMotion m(motion());
     const fvMesh& mesh = U.mesh();
-    const dimensionedVector W("Omega", dimless/dimTime, Omega);
-    const dimensionedVector dW("OmegaDot", dimless/sqr(dimTime), OmegaDot);
-    const dimensionedVector c("centre", dimLength, centre);
 
-    return -rho*((dW ^ (mesh.C() - c)) + 2*(W ^ U));
+    return -rho*((m.OmegaDot ^ (mesh.C() - m.centre)) + 2*(m.Omega ^ U));
 }
 
 
 void Foam::tankFrame::makeRelative(volVectorField& U) const
 {
-    const tankKinematics::State s(law_.state(runTime_.value()));
-
+    const frameMotion m(motion());
     const fvMesh& mesh = U.mesh();
 
     // Tank axes coincide with the lab at t = 0 (R = I); in general the
-    // frame velocity of point x is R^T (V + omega x R (x - c))
-    const dimensionedVector V
-    (
-        "V", dimVelocity, toFoam(s.rotateToTank(s.velocity))
-    );
-    const dimensionedVector W
-    (
-        "Omega", dimless/dimTime, toFoam(s.rotateToTank(s.omega))
-    );
-    const dimensionedVector c("centre", dimLength, toFoam(s.centre));
-
-    U -= V + (W ^ (mesh.C() - c));
+    // frame velocity of point x is V + Omega x (x - c) in tank axes
+    U -= m.V + (m.Omega ^ (mesh.C() - m.centre));
     U.correctBoundaryConditions();
 
     Info<< "Tank-fixed frame: U made relative to the tank at t = "
-        << runTime_.timeName() << " (frame velocity " << V.value()
-        << ", angular velocity " << W.value() << ")" << nl << endl;
+        << runTime_.timeName() << " (frame velocity " << m.V.value()
+        << ", angular velocity " << m.Omega.value() << ")" << nl << endl;
 }
 
 
@@ -205,19 +198,8 @@ Foam::tmp<Foam::volVectorField> Foam::tankFrame::labVelocity
     const volVectorField& U
 ) const
 {
-    const tankKinematics::State s(law_.state(runTime_.value()));
-
+    const frameMotion m(motion());
     const fvMesh& mesh = U.mesh();
-    const dimensionedVector V
-    (
-        "V", dimVelocity, toFoam(s.rotateToTank(s.velocity))
-    );
-    const dimensionedVector W
-    (
-        "Omega", dimless/dimTime, toFoam(s.rotateToTank(s.omega))
-    );
-    const dimensionedVector c("centre", dimLength, toFoam(s.centre));
-    const dimensionedTensor R("R", dimless, toFoam(s.R));
 
     tmp<volVectorField> tUlab
     (
@@ -231,7 +213,7 @@ Foam::tmp<Foam::volVectorField> Foam::tankFrame::labVelocity
                 IOobject::NO_READ,
                 IOobject::NO_WRITE
             ),
-            R & (U + V + (W ^ (mesh.C() - c)))
+            m.R & (U + m.V + (m.Omega ^ (mesh.C() - m.centre)))
         )
     );
 

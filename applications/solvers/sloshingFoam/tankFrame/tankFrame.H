@@ -90,15 +90,18 @@ private:
 
     // Private Member Functions
 
-        //- The state at the current time, in tank axes
-        void tankAxes
-        (
-            vector& gApparent,
-            vector& Omega,
-            vector& OmegaDot,
-            vector& centre,
-            const vector& g
-        ) const;
+        //- The frame's motion at the current time, in tank axes
+        struct frameMotion
+        {
+            dimensionedTensor R;            // tank axes to lab axes
+            dimensionedVector V;            // velocity of the centre
+            dimensionedVector a;            // acceleration of the centre
+            dimensionedVector Omega;        // angular velocity
+            dimensionedVector OmegaDot;     // angular acceleration
+            dimensionedVector centre;       // rotation centre (tank frame)
+        };
+
+        frameMotion motion() const;
 
 
 public:
