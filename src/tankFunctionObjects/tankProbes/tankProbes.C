@@ -159,23 +159,18 @@ void Foam::functionObjects::tankProbes::findPatches(const dictionary& dict)
 
         for (const label patchi : matches)
         {
+            // Empty and coupled patches carry no wall values of their own:
+            // an error when named, skipped when matched by a pattern
             const polyPatch& pp = pbm[patchi];
             if (isA<emptyPolyPatch>(pp) || isA<coupledPolyPatch>(pp))
             {
-                if (isA<coupledPolyPatch>(pp) && !key.isPattern())
+                if (!key.isPattern())
                 {
                     FatalIOErrorInFunction(dict)
                         << "patch '" << pp.name() << "' in keyword 'patches'"
-                        << " of " << type() << " '" << name() << "' is a "
-                        << pp.type() << " patch, not a wall" << nl
-                        << exit(FatalIOError);
-                }
-                if (isA<emptyPolyPatch>(pp))
-                {
-                    FatalIOErrorInFunction(dict)
-                        << "patch '" << pp.name() << "' in keyword 'patches'"
-                        << " of " << type() << " '" << name() << "' is empty"
-                        << " (2D): it carries no values" << nl
+                        << " of " << type() << " '" << name() << "' is of"
+                        << " type " << pp.type() << ": it has no wall faces"
+                        << " of its own" << nl
                         << exit(FatalIOError);
                 }
                 continue;

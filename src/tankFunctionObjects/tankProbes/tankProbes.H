@@ -69,7 +69,7 @@ Usage
         type            tankProbes;
         libs            ("libtankFunctionObjects.so");
         fields          (p p_rgh alpha.water U);  // default (p)
-        patches         (walls);        // names or regular expressions
+        patches         (walls);        // names, groups or patterns
         sensorDiameter  0;              // optional, default 0
         pRef            1e5;            // optional, see above
         writePrecision  8;              // optional, default the case's
