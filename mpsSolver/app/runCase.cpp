@@ -199,6 +199,10 @@ void runCase
             restart = readSnapshot(snapshots.back().path);
             log.line("Restarting from " + snapshots.back().path);
             c.control.startTime = restart->time;
+            if (restart->deltaT > 0)
+            {
+                c.control.deltaT = restart->deltaT;   // the next step grows from it
+            }
         }
     }
     log.line("Create time\n");

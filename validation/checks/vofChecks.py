@@ -13,6 +13,7 @@ script counts the lines). Sensor files are read with validation/sloshpost.
     vofChecks.py frames CASE_A CASE_B --sensors P1 P2 [--tmin T]
     vofChecks.py startup CASE --height H [--until 0.05]
     vofChecks.py rotating MOVING FIXED --nx NX --nz NZ [--tol 1e-3]
+    vofChecks.py front CASE --column L --data CSV [--threshold H] [--zmax 3.5]
 """
 
 import argparse
@@ -25,6 +26,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from sloshpost.sensors import read_function_object  # noqa: E402
+from sloshpost.dambreak import surge_front, dimensionless_front  # noqa: E402
+from sloshpost.tables import read_csv_table  # noqa: E402
 
 
 def report(ok, what, figure):
@@ -218,6 +221,21 @@ def check_rotating(a):
            f"max difference {1000 * d:.4f} mm/s < {1000 * a.tol:.1f} mm/s")
 
 
+def check_front(a):
+    s = read_function_object(a.case, a.gauges, "elevation")
+    front = surge_front(s, a.threshold, a.column)
+    T, Z = dimensionless_front(s.times, front, a.column)
+    data = read_csv_table(a.data)
+    Td, Zd = data["T"], data["Z"]
+    use = (Zd < a.zmax) & (Td <= T[-1])
+    Zs = np.interp(Td[use], T, Z)
+    err = np.abs(Zs - Zd[use]) / Zd[use]
+    report(err.max() < a.tol,
+           f"{a.label}: surge front Z(T) against {os.path.basename(a.data)} at"
+           f" {use.sum()} points with Z < {a.zmax}",
+           f"max error {100 * err.max():.1f} % < {100 * a.tol:.0f} %")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -270,6 +288,17 @@ def main():
     o.add_argument("--nz", type=int, required=True)
     o.add_argument("--tol", type=float, default=1e-3)
     o.set_defaults(func=check_rotating)
+
+    b = sub.add_parser("front")
+    b.add_argument("case")
+    b.add_argument("--gauges", default="frontGauges")
+    b.add_argument("--column", type=float, required=True)
+    b.add_argument("--data", required=True)
+    b.add_argument("--threshold", type=float, default=0.002)
+    b.add_argument("--zmax", type=float, default=3.5)
+    b.add_argument("--tol", type=float, default=0.10)
+    b.add_argument("--label", default="dam break")
+    b.set_defaults(func=check_front)
 
     args = p.parse_args()
     try:

@@ -133,8 +133,8 @@ void velocityLaplacian(const Particles& particles, const NeighbourList& neighbou
 
 void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
                       const GradientModel& model, const std::vector<double>& p,
-                      TypeMask targets, TypeMask sources, VectorField& out,
-                      const std::vector<std::uint8_t>* relative, const std::vector<std::uint8_t>* use)
+                      TypeMask targets, const std::vector<std::uint8_t>& sources,
+                      const std::vector<std::uint8_t>* relative, VectorField& out)
 {
     const std::size_t n = particles.size();
     out.x.resize(n);
@@ -149,19 +149,27 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
         {
             continue;
         }
-        double pMin = p[i];
-        if (!relative || !(*relative)[i]) forNeighbours(particles, neighbours, i, model.radius, sources,
-            [&](std::size_t j, double, double, double, double)
-            {
-                if (use && !(*use)[j]) return;
-                pMin = std::min(pMin, p[j]);
-            });
+        double pRef = p[i];
+        if (!relative || !(*relative)[i])
+        {
+            forNeighbours(particles, neighbours, i, model.radius, allTypes,
+                [&](std::size_t j, double, double, double, double)
+                {
+                    if (sources[j])
+                    {
+                        pRef = std::min(pRef, p[j]);
+                    }
+                });
+        }
         double gx = 0, gy = 0, gz = 0;
-        forNeighbours(particles, neighbours, i, model.radius, sources,
+        forNeighbours(particles, neighbours, i, model.radius, allTypes,
             [&](std::size_t j, double dx, double dy, double dz, double r2)
             {
-                if (use && !(*use)[j]) return;
-                const double s = (p[j] - pMin)/r2*kernelWeight(std::sqrt(r2), model.radius);
+                if (!sources[j])
+                {
+                    return;
+                }
+                const double s = (p[j] - pRef)/r2*kernelWeight(std::sqrt(r2), model.radius);
                 gx += s*dx;
                 gy += s*dy;
                 gz += s*dz;
@@ -170,6 +178,18 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
         out.y[i] = model.coefficient*gy;
         out.z[i] = model.coefficient*gz;
     }
+}
+
+void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
+                      const GradientModel& model, const std::vector<double>& p,
+                      TypeMask targets, TypeMask sources, VectorField& out)
+{
+    std::vector<std::uint8_t> flags(particles.size());
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        flags[i] = inMask(sources, particles.type[i]) ? 1 : 0;
+    }
+    pressureGradient(particles, neighbours, model, p, targets, flags, nullptr, out);
 }
 
 void velocityDivergence(const Particles& particles, const NeighbourList& neighbours,

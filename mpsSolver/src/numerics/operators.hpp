@@ -92,12 +92,32 @@ void velocityLaplacian(const Particles& particles, const NeighbourList& neighbou
 // eq. (5) in the form
 //   <grad p>_i = D/n0 sum_j (p_j - p_min,i) (r_j - r_i)/|r_ij|^2 W(r_ij),
 // p_min,i the least pressure among i and its neighbours (within the radius,
-// of a source type). GRADIENT-DOC
+// among the sources).
+//
+// Why p_j - p_min rather than the paper's (p_j + p_i): it is exactly zero
+// for a constant field whatever the neighbourhood, and its pairwise forces
+// are repulsive, which resists the clumping of particles under suction.
+// Known bias: where the neighbourhood is not symmetric (free surface, wall,
+// disordered particles) it adds (p_i - p_min,i) D/n0 sum_j e_ij W/|r_ij|,
+// which pushes i away from the side with more neighbours; the (p_j + p_i)
+// form adds 2 p_i times the same sum, i.e. the full pressure level instead
+// of a local difference. On a symmetric lattice neighbourhood both are
+// exact for a linear field. (The solver applies it to the pressure less
+// its hydrostatic part, see solver.hpp, so that this bias is not driven by
+// gravity.)
+//
+// sources[j] = 1: j's pressure enters the sums (and p_min). relative[i] = 1
+// (when given): p_i replaces p_min,i, the consistent form
+// D/n0 sum_j (p_j - p_i) r_ij/|r_ij|^2 W, which is not repulsive.
 void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
                       const GradientModel& model, const std::vector<double>& p,
-                      TypeMask targets, TypeMask sources, VectorField& out,
-                      const std::vector<std::uint8_t>* relative = nullptr,
-                      const std::vector<std::uint8_t>* use = nullptr);
+                      TypeMask targets, const std::vector<std::uint8_t>& sources,
+                      const std::vector<std::uint8_t>* relative, VectorField& out);
+
+// The p_j - p_min form with the sources chosen by type.
+void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
+                      const GradientModel& model, const std::vector<double>& p,
+                      TypeMask targets, TypeMask sources, VectorField& out);
 
 // <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_ij|^2 W(r_ij), of the
 // particles' velocity.

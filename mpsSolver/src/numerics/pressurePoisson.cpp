@@ -8,7 +8,6 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
-#include <cstdlib> // EXPERIMENT
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -26,7 +25,6 @@ PressureSolverSettings PressureSolverSettings::from(const MpsNumerics& numerics)
     }
     s.tolerance = numerics.pressureTolerance;
     s.maxIterations = numerics.pressureMaxIter;
-    if (std::getenv("MPS_CLAMP")) s.clampNegative = true; // EXPERIMENT
     if (numerics.pressurePreconditioner == "incompleteCholesky")
     {
         s.preconditioner = Preconditioner::incompleteCholesky;
@@ -51,6 +49,7 @@ PressurePoisson::PressurePoisson(const PressureSolverSettings& settings)
 
 void PressurePoisson::assemble(const Particles& particles, const NeighbourList& neighbours,
                                const LaplacianModel& model, const PressureSource& source,
+                               const std::vector<double>& dirichlet,
                                const std::vector<double>& pOld)
 {
     const std::size_t n = particles.size();
@@ -129,8 +128,8 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
         {
             const std::size_t i = static_cast<std::size_t>(particle_[r]);
             entries.clear();
-            double diagonal = 0;
-            bool dirichlet = false;
+            double diagonal = 0, known = 0;
+            bool touches = false;
             forCarriers(i, [&](std::size_t j, double w)
             {
                 diagonal += w;
@@ -140,7 +139,8 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
                 }
                 else
                 {
-                    dirichlet = dirichlet || w > 0;
+                    known += w*dirichlet[j];
+                    touches = touches || w > 0;
                 }
             });
             entries.emplace_back(static_cast<int>(r), c*diagonal);
@@ -153,13 +153,11 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
                 value[at] = v;
                 ++at;
             }
-            touchesDirichlet_[static_cast<std::size_t>(r)] = dirichlet ? 1 : 0;
+            touchesDirichlet_[static_cast<std::size_t>(r)] = touches ? 1 : 0;
 
-            static const bool comp = std::getenv("COMPONLY") != nullptr;
-            const double deviation = comp ? std::max(0.0, nStar[i] - source.n0)/source.n0 : (nStar[i] >= source.densityTermThreshold
-                ? (nStar[i] - source.n0)/source.n0 : 0.0);
-            const double rhs = (1 - gamma)*rho/dt*div[i] - gamma*rho/(dt*dt)*deviation;
-            b_[r] = -rhs;
+            const double compression = std::max(0.0, nStar[i] - source.n0)/source.n0;
+            const double rhs = (1 - gamma)*rho/dt*div[i] - gamma*rho/(dt*dt)*compression;
+            b_[r] = -rhs + c*known;
             x_[r] = pOld[i];
         }
     }
@@ -214,14 +212,16 @@ PressureSolveReport PressurePoisson::solve(const Particles& particles,
                                            const NeighbourList& neighbours,
                                            const LaplacianModel& model,
                                            const PressureSource& source,
+                                           const std::vector<double>& dirichlet,
                                            std::vector<double>& p)
 {
-    if (!(source.deltaT > 0) || !source.divergence || !source.numberDensity)
+    if (!(source.deltaT > 0) || !source.divergence || !source.numberDensity
+        || dirichlet.size() != particles.size())
     {
         throw std::invalid_argument("PressurePoisson: incomplete source");
     }
     p.resize(particles.size(), 0.0);
-    assemble(particles, neighbours, model, source, p);
+    assemble(particles, neighbours, model, source, dirichlet, p);
 
     PressureSolveReport report;
     report.unknowns = static_cast<std::size_t>(A_.rows());
@@ -268,12 +268,13 @@ PressureSolveReport PressurePoisson::solve(const Particles& particles,
         x_.setZero();
     }
 
-    std::fill(p.begin(), p.end(), 0.0);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        p[i] = inMask(pressureCarriers, particles.type[i]) ? dirichlet[i] : 0.0;
+    }
     for (std::size_t r = 0; r < particle_.size(); ++r)
     {
-        const double value = x_[static_cast<Eigen::Index>(r)];
-        p[static_cast<std::size_t>(particle_[r])] =
-            settings_.clampNegative ? std::max(0.0, value) : value;
+        p[static_cast<std::size_t>(particle_[r])] = x_[static_cast<Eigen::Index>(r)];
     }
     return report;
 }

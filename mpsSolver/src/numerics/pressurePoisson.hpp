@@ -3,12 +3,22 @@
 //   <lap p>_i = (1 - gamma) rho/dt <div u*>_i - gamma rho/dt^2 (n*_i - n0)/n0
 //
 // with the Laplacian of eq. (6), for the fluid and wall particles that are
-// not free-surface particles (the unknowns). Boundary treatment:
-//   - surface particles (fluid or wall) are Dirichlet, p = 0: their term
-//     -p_i W stays on the diagonal, p_j W moves to the right-hand side as 0;
+// not free-surface particles (the unknowns). The field solved for need not
+// be p itself: the solver passes the pressure less its hydrostatic part
+// (solver.hpp), whose Dirichlet values at the free surface are then not 0.
+// Boundary treatment:
+//   - surface particles (fluid or wall) are Dirichlet: their value moves to
+//     the right-hand side, their -phi_i W term stays on the diagonal;
 //   - dummy particles are left out of the sum altogether, which is the same
-//     as giving each the pressure of the particle whose row it appears in:
-//     a zero-gradient (Neumann) condition behind the wall layer.
+//     as giving each the value of the particle whose row it appears in: a
+//     zero-gradient (Neumann) condition behind the wall layer.
+// Density term: only compression counts, max(n* - n0, 0)/n0. Near the free
+// surface n* < n0 because neighbours are missing, not because the fluid
+// expands, and the term would put a spurious suction of order
+// gamma rho/dt^2 (1 - n*/n0) l0^2 there, growing as 1/dt^2 (hundreds of
+// pascals at l0 = 5 mm, dt = 1e-4 s; it destabilises the free surface).
+// Expansion is still corrected by the divergence term.
+//
 // With the sign reversed the matrix, 2D/(n0 lambda) (sum_j W_ij on the
 // diagonal, -W_ij off it), is symmetric and weakly diagonally dominant; it
 // is positive definite on every connected cluster of unknowns that touches
@@ -16,10 +26,12 @@
 // water, a completely full tank) would leave the pressure undetermined up to
 // a constant. Only there a weak compressibility is added, from
 // (1/c^2) dp/dt = -rho div u with c the speed of sound: 1/(c dt)^2 on the
-// diagonal and p_old/(c dt)^2 on the right-hand side, so the system stays
+// diagonal and phi_old/(c dt)^2 on the right-hand side, so the system stays
 // positive definite and the pressure level of such a cluster follows its
 // compression instead of drifting. It has no effect on clusters with a free
-// surface.
+// surface. Negative pressures are not clamped: with the repulsive gradient
+// form they do not cause clumping, and clamping did not change the
+// behaviour of the hydrostatic tests.
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
@@ -46,10 +58,6 @@ struct PressureSolverSettings
     int maxIterations = 2000;
     Preconditioner preconditioner = Preconditioner::incompleteCholesky;
     double soundSpeed = 1500;  // m/s, of the closed-cluster compressibility
-    // Negative pressures (suction) can be set to 0 after the solve. Off:
-    // the p - p_min gradient is repulsive whatever the sign, so suction does
-    // not cause the tensile clumping clamping is usually meant to avoid.
-    bool clampNegative = false;
 
     // Throws std::invalid_argument on an unknown preconditioner name or a
     // non-positive tolerance or iteration limit.
@@ -73,12 +81,6 @@ struct PressureSource
     double deltaT = 0;
     double sourceBlending = 0.01;           // gamma
     double n0 = 0;                          // at numberDensityRadius
-    // The density term acts only where n* >= this (the upper free-surface
-    // threshold beta2 n0): below it the neighbourhood is incomplete near the
-    // free surface, n* < n0 is not an expansion, and the term would put a
-    // suction of order gamma rho/dt^2 (1 - n*/n0) l0^2 there (hundreds of
-    // pascals for a 5 mm spacing at dt = 1e-4 s).
-    double densityTermThreshold = 0;
     const std::vector<double>* divergence = nullptr;     // <div u*>_i
     const std::vector<double>* numberDensity = nullptr;  // n*_i
 };
@@ -88,19 +90,20 @@ class PressurePoisson
 public:
     explicit PressurePoisson(const PressureSolverSettings& settings);
 
-    // Solves for the pressure of the unknowns, warm-started from p (the
-    // previous step's pressure), and writes p: the solution for unknowns,
-    // 0 for surface and dummy particles. particles.surface must be current.
+    // Solves for phi at the unknowns, warm-started from phi as given (the
+    // previous step's), and writes phi: the solution at unknowns, dirichlet[i]
+    // at surface fluid and wall particles, 0 at dummies.
+    // particles.surface must be current; dirichlet has one entry per particle.
     PressureSolveReport solve(const Particles& particles, const NeighbourList& neighbours,
                               const LaplacianModel& model, const PressureSource& source,
-                              std::vector<double>& p);
+                              const std::vector<double>& dirichlet, std::vector<double>& phi);
 
 private:
     using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
     void assemble(const Particles& particles, const NeighbourList& neighbours,
                   const LaplacianModel& model, const PressureSource& source,
-                  const std::vector<double>& pOld);
+                  const std::vector<double>& dirichlet, const std::vector<double>& pOld);
     std::size_t closeIsolatedClusters(double deltaT, const std::vector<double>& pOld);
 
     PressureSolverSettings settings_;

@@ -7,7 +7,6 @@
 #include "surfaceDetection.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -53,7 +52,6 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     deltaT_(caseDescription.control.deltaT)
 {
     checkParticles(particles_);
-    dynamicPressure_.resize(particles_.size());
     if (!(case_.water.rho > 0) || case_.water.nu < 0)
     {
         throw std::invalid_argument("transportProperties: rho must be positive, nu not negative");
@@ -72,6 +70,21 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     skin_ = std::clamp(2.5*case_.control.maxCo, 0.2, 1.0)*l0;
     buildNeighbours();
     updateSurface();
+    // q = p - h.r, the field of the pressure solve, from a restart's p
+    const std::size_t n = particles_.size();
+    const vec3& g = case_.gravity;
+    const double rho = case_.water.rho;
+    dynamicPressure_.assign(n, 0.0);
+    dirichlet_.assign(n, 0.0);
+    gradientSource_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (inMask(pressureCarriers, particles_.type[i]))
+        {
+            dynamicPressure_[i] = particles_.p[i]
+                - rho*(g[0]*particles_.x[i] + g[1]*particles_.y[i] + g[2]*particles_.z[i]);
+        }
+    }
 }
 
 void Solver::setState(double time, double deltaT, long step)
@@ -155,6 +168,10 @@ StepReport Solver::advance(double maxStep)
     Particles& p = particles_;
     const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
     const double l0 = reference_.spacing;
+    const double rho = case_.water.rho;
+    const vec3 g = case_.gravity;
+    const vec3 h{rho*g[0], rho*g[1], rho*g[2]};  // grad of the hydrostatic pressure
+    const bool planar = case_.tank.dimension == 2;
     diagnostics_ = StepDiagnostics{};
 
     // 1. time step, from the velocities at the start of the step
@@ -174,8 +191,7 @@ StepReport Solver::advance(double maxStep)
             ++nFluid;
         }
     }
-    const double previous = deltaT_;
-    const double dt = chooseDeltaT(timeStepControl_, std::sqrt(u2Max), previous, maxStep);
+    const double dt = chooseDeltaT(timeStepControl_, std::sqrt(u2Max), deltaT_, maxStep);
 
     StepReport report{};
     report.deltaT = dt;
@@ -185,9 +201,10 @@ StepReport Solver::advance(double maxStep)
     // 2. neighbours at r^n
     buildNeighbours();
 
-    // 3. explicit viscosity and gravity
+    // 3. explicit viscosity: u** = u + dt nu lap u, r* = r + dt u**.
+    // Gravity is balanced by the hydrostatic part of the pressure and enters
+    // with it in the correction.
     const double nu = case_.water.nu;
-    const vec3 g = case_.gravity;
     velocityLaplacian(p, neighbours_, laplacianModel_, fluidOnly, allTypes, work_);
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
@@ -197,26 +214,12 @@ StepReport Solver::advance(double maxStep)
         {
             continue;
         }
-        p.u[i] += dt*(nu*work_.x[i] + g[0]);
-        p.v[i] += dt*(nu*work_.y[i] + g[1]);
-        p.w[i] += dt*(nu*work_.z[i] + g[2]);
+        p.u[i] += dt*nu*work_.x[i];
+        p.v[i] = planar ? 0.0 : p.v[i] + dt*nu*work_.y[i];
+        p.w[i] += dt*nu*work_.z[i];
         p.x[i] += dt*p.u[i];
         p.y[i] += dt*p.v[i];
         p.z[i] += dt*p.w[i];
-    }
-    if (case_.tank.dimension == 2)
-    {
-        // keep the plane exactly: no out-of-plane drift from round-off
-        #pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t ii = 0; ii < size; ++ii)
-        {
-            const std::size_t i = static_cast<std::size_t>(ii);
-            if (p.type[i] == ParticleType::fluid)
-            {
-                p.v[i] = 0;
-                p.y[i] = p.y0[i];
-            }
-        }
     }
     if (wallMotion_)
     {
@@ -246,47 +249,37 @@ StepReport Solver::advance(double maxStep)
     }
     diagnostics_.surfaceParticles = surfaceCount;
 
-    // 6. pressure
+    // 6. pressure, as p = q + h.r: eq. (8) for q, Dirichlet q = -h.r (p = 0)
     velocityDivergence(p, neighbours_, gradientModel_, pressureCarriers, allTypes, divergence_);
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        dirichlet_[i] = -(h[0]*p.x[i] + h[1]*p.y[i] + h[2]*p.z[i]);
+    }
     PressureSource source;
-    source.rho = case_.water.rho;
+    source.rho = rho;
     source.deltaT = dt;
     source.sourceBlending = case_.numerics.sourceBlending;
     source.n0 = reference_.n0;
-    source.densityTermThreshold = case_.numerics.surfaceUpperThreshold*reference_.n0;
     source.divergence = &divergence_;
     source.numberDensity = &p.numberDensity;
-    diagnostics_.pressure = pressure_.solve(p, neighbours_, laplacianModel_, source, p.p);
+    diagnostics_.pressure = pressure_.solve(p, neighbours_, laplacianModel_, source,
+                                            dirichlet_, dynamicPressure_);
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        const bool solved = inMask(pressureCarriers, p.type[i]) && !p.surface[i];
+        p.p[i] = solved ? dynamicPressure_[i] - dirichlet_[i] : 0.0;
+    }
 
-    // 7. correction; dummies carry no pressure and are left out of the gradient
-    const double rho = case_.water.rho;
-    const bool split = !std::getenv("NOSPLIT");
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
-    {
-        const std::size_t i = static_cast<std::size_t>(ii);
-        dynamicPressure_[i] = p.p[i] - (split ? rho*(g[0]*p.x[i] + g[1]*p.y[i] + g[2]*p.z[i]) : 0.0);
-    }
-    static const bool rel = std::getenv("REL") != nullptr;
-    static std::vector<std::uint8_t> use; use.resize(p.size());
-    static const bool dry = std::getenv("DRY") != nullptr;
-    for (size_t i = 0; i < p.size(); ++i) use[i] = !(dry && p.type[i] == ParticleType::wall && p.surface[i]);
-    pressureGradient(p, neighbours_, gradientModel_, dynamicPressure_, fluidOnly, pressureCarriers, work_, rel ? &p.surface : nullptr, &use);
+    // 7. correction with grad p = s h + grad q
+    updateGradientFlags();
+    pressureGradient(p, neighbours_, gradientModel_, dynamicPressure_, fluidOnly,
+                     gradientSource_, &p.surface, work_);
     const double n0 = reference_.n0;
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
-    {
-        const std::size_t i = static_cast<std::size_t>(ii);
-        if (!split || p.type[i] != ParticleType::fluid) continue;
-        static const double lo = std::getenv("SLO") ? std::atof(std::getenv("SLO")) : 0.3;
-        static const double hi = std::getenv("SHI") ? std::atof(std::getenv("SHI")) : 0.6;
-        const double support = std::clamp((p.numberDensity[i]/n0 - lo)/(hi - lo), 0.0, 1.0);
-        work_.x[i] += support*rho*g[0];
-        work_.y[i] += support*rho*g[1];
-        work_.z[i] += support*rho*g[2];
-    }
-    const double factor = dt/case_.water.rho;
-    const bool planar = case_.tank.dimension == 2;
+    const double factor = dt/rho;
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
@@ -295,9 +288,10 @@ StepReport Solver::advance(double maxStep)
         {
             continue;
         }
-        const double du = -factor*work_.x[i];
-        const double dv = planar ? 0.0 : -factor*work_.y[i];
-        const double dw = -factor*work_.z[i];
+        const double s = hydrostaticSupport(p.numberDensity[i]/n0);
+        const double du = dt*(1 - s)*g[0] - factor*work_.x[i];
+        const double dv = planar ? 0.0 : dt*(1 - s)*g[1] - factor*work_.y[i];
+        const double dw = dt*(1 - s)*g[2] - factor*work_.z[i];
         p.u[i] += du;
         p.v[i] += dv;
         p.w[i] += dw;
@@ -316,6 +310,27 @@ StepReport Solver::advance(double maxStep)
     report.pressureInitialResidual = diagnostics_.pressure.initialResidual;
     report.pressureFinalResidual = diagnostics_.pressure.finalResidual;
     return report;
+}
+
+void Solver::updateGradientFlags()
+{
+    // Dry walls (surface walls, above or away from the water) carry no
+    // pressure; their Dirichlet value would act as a free surface at their
+    // height. Dummies carry none either.
+    const Particles& p = particles_;
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        gradientSource_[i] = p.type[i] == ParticleType::fluid
+            || (p.type[i] == ParticleType::wall && !p.surface[i]);
+    }
+}
+
+double hydrostaticSupport(double relativeNumberDensity)
+{
+    return std::clamp((relativeNumberDensity - 0.25)/0.25, 0.0, 1.0);
 }
 
 } // namespace mps

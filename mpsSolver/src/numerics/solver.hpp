@@ -27,6 +27,7 @@
 #include "timeStep.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -58,6 +59,11 @@ struct WallState
     vec3 velocity;
 };
 using WallMotion = std::function<WallState(double t, const vec3& builtPosition)>;
+
+// Fraction of the hydrostatic pressure gradient a fluid particle carries,
+// from n/n0: 1 in the bulk and on a free surface (n/n0 about 0.6-0.7),
+// fading to 0 below n0/4 so that droplets and thin jets fall freely.
+double hydrostaticSupport(double relativeNumberDensity);
 
 class Solver
 {
@@ -95,6 +101,7 @@ private:
     double largestDisplacementSinceBuild() const;
     void moveWalls(double t);
     void updateSurface();
+    void updateGradientFlags();
 
     CaseDescription case_;
     Particles particles_;
@@ -115,7 +122,9 @@ private:
     std::vector<double> xBuilt_, yBuilt_, zBuilt_;
     VectorField work_;
     std::vector<double> divergence_;
-    std::vector<double> dynamicPressure_;
+    std::vector<double> dynamicPressure_;        // q = p - rho g.r
+    std::vector<double> dirichlet_;              // q at p = 0
+    std::vector<std::uint8_t> gradientSource_;
     StepDiagnostics diagnostics_;
 };
 

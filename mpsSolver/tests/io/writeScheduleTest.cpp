@@ -132,22 +132,24 @@ TEST(writeSchedule, fixedStepsIgnoreWriteTimesAndSpreadTheLastOnes)
 
 TEST(writeSchedule, aSolverThatShrinksItsStepLeavesNoSliver)
 {
-    // the solver's own step falls by 8 % a step, as in an impact
+    // the solver's own step falls by 8 % a step, as in an impact, to 0.008
     Control c = control("adjustableRunTime", 0.1, true);
     WriteSchedule schedule(c, 0);
     double t = 0;
     double wanted = 0.02;
-    long n = 0;
     double shortest = 1;
-    while (!schedule.finished(t) && t < 0.25)
+    bool written = false;
+    for (long n = 1; !written && n < 1000; ++n)
     {
         const double limit = schedule.stepLimit(t);
         const double dt = std::min(wanted, limit);
         t += dt;
         shortest = std::min(shortest, dt/wanted);
-        schedule.afterStep(t, dt, limit, ++n);
-        wanted *= 0.92;
+        written = schedule.afterStep(t, dt, limit, n);
+        wanted = std::max(0.008, 0.92*wanted);
     }
+    ASSERT_TRUE(written);
+    EXPECT_NEAR(t, 0.1, 1e-14);
     EXPECT_GT(shortest, 0.3);
 }
 
