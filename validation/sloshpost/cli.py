@@ -368,6 +368,31 @@ def cmd_peaks(args) -> int:
 # Parser
 
 
+def cmd_report(args) -> int:
+    from .report import RunSpec, write_report
+    runs = []
+    for item in args.run:
+        parts = item.split("|")
+        if len(parts) != 4:
+            raise CliError(f"--run '{item}': expected LABEL|FREQUENCY_HZ|METHOD|CASE")
+        label, freq, method, case = parts
+        try:
+            f = float(freq)
+        except ValueError:
+            raise CliError(f"--run '{item}': frequency '{freq}' is not a number")
+        runs.append(RunSpec(label, f, method, Path(case)))
+    notes = list(args.note or [])
+    results = write_report(runs, Path(args.output), title=args.title,
+                           sensor=args.sensor, probes=args.probes,
+                           skip_cycles=args.skip_cycles, intro=args.intro or "",
+                           notes=notes)
+    print(f"{args.output}/report.md: {len(results)} runs")
+    for r in results:
+        print(f"  {r.spec.label:>14s} {r.spec.method:4s} mean peak {r.peak_mean:9.1f} Pa"
+              f"  max {r.peak_max:9.1f} Pa  ({r.n_cycles} cycles)")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog=PROG,
@@ -486,6 +511,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--title")
     p.add_argument("-o", "--output", required=True, metavar="PNG")
     p.set_defaults(func=cmd_peaks)
+
+    p = sub.add_parser("report", help="a tutorial's comparison report: "
+                       "histories per frequency, peak table, report.md")
+    p.add_argument("--run", action="append", required=True,
+                   metavar="LABEL|FREQUENCY_HZ|METHOD|CASE",
+                   help="one run; repeatable")
+    p.add_argument("--title", required=True)
+    p.add_argument("--sensor", default="P2")
+    p.add_argument("--probes", default="tankProbes")
+    p.add_argument("--skip-cycles", type=int, default=2)
+    p.add_argument("--intro")
+    p.add_argument("--note", action="append")
+    p.add_argument("-o", "--output", required=True, metavar="DIR")
+    p.set_defaults(func=cmd_report)
     return parser
 
 
