@@ -1,7 +1,7 @@
 # sloshingMPS: improved MPS (IMPS) particle solver for sloshing in tanks.
 # Part of the sloshing project; GPL-3.0-or-later.
 cmake_minimum_required(VERSION 3.18)
-project(sloshingMPS LANGUAGES CXX)
+project(sloshingMPS LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -53,6 +53,7 @@ struct SensorOutput
     std::vector<vec3> locations;   // tank frame, in the particle plane
     std::optional<SensorFileWriter> pressure;
     std::optional<SensorFileWriter> elevation;
+    double stillLevel = 0;         // gauges
 };
 
 class SensorOutputs
@@ -92,7 +93,8 @@ public:
             SensorOutput out;
             out.locations = set.locations;
             const std::string folder = newSensorFolder(c.caseDir, set.name, startTime);
-            out.elevation.emplace(folder, "elevation", set.gaugeNames, set.locations);
+            out.elevation.emplace(folder, "elevation", set.gaugeNames, set.locations, "Gauge", 2);
+            out.stillLevel = set.stillLevel;
             gauges_.push_back(std::move(out));
         }
     }
@@ -123,7 +125,7 @@ public:
                 (
                     sampleElevation
                     (
-                        particles, l[0], l[1], l0, case_.tank.fillDepth,
+                        particles, l[0], l[1], l0, out.stillLevel,
                         case_.tank.dimension, placement
                     )
                 );

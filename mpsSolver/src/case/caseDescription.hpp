@@ -97,6 +97,7 @@ struct GaugeSet
     std::string name;
     std::vector<std::string> gaugeNames;
     std::vector<vec3> locations;       // (x y .) in the tank frame; z ignored
+    double stillLevel = 0;             // elevation is above this (default fillDepth)
 };
 
 struct CaseDescription

@@ -16,16 +16,36 @@ std::string vectorText(const vec3& v)
     return buffer;
 }
 
-// one sensor's location, checked against the tank (z only if checkZ)
+// one sensor's location, checked against the tank; a gauge's is (x y) or
+// (x y z), z ignored
 vec3 sensorLocation
 (
     const Dictionary& sensor,
     const std::string& setName,
     const TankGeometry& tank,
-    bool checkZ
+    bool isGauge
 )
 {
-    const vec3 location = sensor.get<vec3>("location");
+    vec3 location{0, 0, 0};
+    if (isGauge)
+    {
+        const std::vector<double> xy = sensor.get<std::vector<double>>("location");
+        if (xy.size() != 2 && xy.size() != 3)
+        {
+            throwKeywordError
+            (
+                sensor.lookupEntry("location").where(), "location",
+                "gauge '" + sensor.name().substr(sensor.name().rfind('.') + 1) + "' of '"
+              + setName + "' needs (x y) or (x y z)"
+            );
+        }
+        location = {xy[0], xy[1], 0};
+    }
+    else
+    {
+        location = sensor.get<vec3>("location");
+    }
+    const bool checkZ = !isGauge;
     const double tolerance = tank.particleSpacing;
     const vec3 upper{tank.length, tank.breadth, tank.height};
     for (int k = 0; k < (checkZ ? 3 : 2); ++k)
@@ -51,7 +71,7 @@ void readSensors
     const Dictionary& sensors,
     const std::string& setName,
     const TankGeometry& tank,
-    bool checkZ,
+    bool isGauge,
     std::vector<std::string>& names,
     std::vector<vec3>& locations
 )
@@ -69,7 +89,7 @@ void readSensors
             );
         }
         names.push_back(name);
-        locations.push_back(sensorLocation(e.dict(), setName, tank, checkZ));
+        locations.push_back(sensorLocation(e.dict(), setName, tank, isGauge));
     }
     if (names.empty())
     {
@@ -95,7 +115,7 @@ ProbeSet readProbeSet(const Dictionary& d, const std::string& name, const TankGe
             "must not be negative in '" + name + "'"
         );
     }
-    readSensors(d.subDict("sensors"), name, tank, true, set.sensorNames, set.locations);
+    readSensors(d.subDict("sensors"), name, tank, false, set.sensorNames, set.locations);
     return set;
 }
 
@@ -114,9 +134,10 @@ GaugeSet readGaugeSet(const Dictionary& d, const std::string& name, const TankGe
     }
     readSensors
     (
-        d.subDict(gauges ? "gauges" : "sensors"), name, tank, false,
+        d.subDict(gauges ? "gauges" : "sensors"), name, tank, true,
         set.gaugeNames, set.locations
     );
+    set.stillLevel = d.getOrDefault<double>("stillLevel", tank.fillDepth);
     return set;
 }
 

@@ -6,10 +6,12 @@
 //
 //   tankProbes  { type tankProbes; fields (p); sensorDiameter 0;
 //                 sensors { P1 { location (0 0.175 0.25); } } }
-//   waveGauges  { type tankWaveGauges;
-//                 gauges  { G1 { location (0.05 0.175 0); } } }
+//   waveGauges  { type tankWaveGauges; stillLevel 0.2;
+//                 gauges  { G1 { location (0.05 0.175); } } }
 //
-// (a tankWaveGauges entry may call its sub-dictionary `sensors` instead).
+// A gauge's location is (x y) or (x y z), z ignored; stillLevel defaults to
+// the tank's fillDepth (a tankWaveGauges entry may call its sub-dictionary
+// `sensors` instead of `gauges`; zMin, zMax and field are the VOF's).
 // `enabled false;` skips an entry as OpenFOAM does.
 //
 // SPDX-License-Identifier: GPL-3.0-or-later

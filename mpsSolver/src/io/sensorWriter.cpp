@@ -79,7 +79,9 @@ SensorFileWriter::SensorFileWriter
     const std::string& folder,
     const std::string& field,
     const std::vector<std::string>& sensorNames,
-    const std::vector<vec3>& locations
+    const std::vector<vec3>& locations,
+    const std::string& kind,
+    int components
 )
 :
     path_((std::filesystem::path(folder) / field).string()),
@@ -98,12 +100,18 @@ SensorFileWriter::SensorFileWriter
     {
         throw std::runtime_error("cannot write '" + path_ + "'");
     }
+    if (components < 1 || components > 3)
+    {
+        throw std::invalid_argument("a location has 1 to 3 components");
+    }
     for (std::size_t i = 0; i < sensorNames.size(); ++i)
     {
-        out_<< "# Sensor " << i << ' ' << sensorNames[i] << " ("
-            << formatNumber(locations[i][0], 9) << ' '
-            << formatNumber(locations[i][1], 9) << ' '
-            << formatNumber(locations[i][2], 9) << ")\n";
+        out_<< "# " << kind << ' ' << i << ' ' << sensorNames[i] << " (";
+        for (std::size_t k = 0; k < static_cast<std::size_t>(components); ++k)
+        {
+            out_<< (k ? " " : "") << formatNumber(locations[i][k], 9);
+        }
+        out_<< ")\n";
     }
     out_<< padRight("# Time");
     for (const std::string& name : sensorNames)

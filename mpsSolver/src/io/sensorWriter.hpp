@@ -6,6 +6,8 @@
 //     # Time                 P1               P2
 //     0.001           1716.75          735.75
 //
+// Wave gauges are headed "# Gauge 0 G1 (0.05 0.175)", (x y) only, as the
+// VOF's tankWaveGauges writes them.
 // Time is written with 10 significant digits, values with 9 (%.10g, %.9g),
 // in columns 16 wide; lines are flushed as written so a running case can be
 // followed. The start-time folder is named as OpenFOAM names time folders.
@@ -35,13 +37,17 @@ std::string newSensorFolder
 class SensorFileWriter
 {
 public:
-    // Creates folder/field (folder from newSensorFolder) and writes the header
+    // Creates folder/field (folder from newSensorFolder) and writes the
+    // header: "# <kind> <i> <name> (x y z)", the first `components`
+    // coordinates of each location
     SensorFileWriter
     (
         const std::string& folder,
         const std::string& field,
         const std::vector<std::string>& sensorNames,
-        const std::vector<vec3>& locations
+        const std::vector<vec3>& locations,
+        const std::string& kind = "Sensor",
+        int components = 3
     );
 
     // One line: time and one value per sensor, in the header's order

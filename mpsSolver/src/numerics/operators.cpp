@@ -192,6 +192,23 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
     pressureGradient(particles, neighbours, model, p, targets, flags, nullptr, out);
 }
 
+double directionalMoment(const Particles& particles, const NeighbourList& neighbours,
+                         const GradientModel& model, const std::vector<std::uint8_t>& sources,
+                         std::size_t i, const std::array<double, 3>& d)
+{
+    double sum = 0;
+    forNeighbours(particles, neighbours, i, model.radius, allTypes,
+        [&](std::size_t j, double dx, double dy, double dz, double r2)
+        {
+            if (sources[j])
+            {
+                const double c = dx*d[0] + dy*d[1] + dz*d[2];
+                sum += c*c/r2*kernelWeight(std::sqrt(r2), model.radius);
+            }
+        });
+    return model.coefficient*sum;
+}
+
 void velocityDivergence(const Particles& particles, const NeighbourList& neighbours,
                         const GradientModel& model, TypeMask targets, TypeMask sources,
                         std::vector<double>& out)

@@ -2,18 +2,44 @@
 //
 // One step from t to t + dt (paper, section "Improved MPS method"):
 //   1. dt from the Courant limit (see timeStep.hpp);
-//   2. neighbour list at r^n, with a skin so that it serves the whole step;
-//   3. explicit viscosity and gravity: u* = u + dt (nu lap u + g),
-//      r* = r + dt u* (fluid); walls and dummies move to their place at
-//      t + dt (at rest unless a wall motion is set);
+//   2. neighbour list at r^n, with a skin so that it serves the whole step
+//      (rebuilt once more only if the predictor outran the skin);
+//   3. explicit viscosity: u* = u + dt nu lap u, r* = r + dt u* (fluid);
+//      walls and dummies move to their place at t + dt (at rest unless a
+//      wall motion is set);
 //   4. collisions at r* (collision.hpp);
 //   5. number density n* and free surface at r*;
-//   6. pressure Poisson equation (8) at r*, warm-started from p^n;
-//   7. correction u = u* - dt/rho grad p, r = r* + dt (u - u*), i.e. the
-//      position is advanced with the corrected velocity, r^n + dt u^{n+1}
+//   6. pressure Poisson equation (8) at r*, warm-started from the last step;
+//   7. correction u = u* + dt g - dt/rho grad p, r = r* + dt (u - u*), i.e.
+//      the position advances with the corrected velocity, r^n + dt u^{n+1}
 //      up to the collision shift.
+//
+// Gravity and the hydrostatic pressure. The pressure is split as
+// p = rho g.r + q and eq. (8) is solved for q: the hydrostatic part is
+// harmonic and its gradient is exactly rho g, so in the continuum this is
+// the same equation, with gravity left out of u* (a uniform field has no
+// divergence) and the Dirichlet value q = -rho g.r where p = 0. Discretely
+// it keeps the MPS operators, which are inexact for a linear field on
+// disordered particles, off the large hydrostatic component: applied to p,
+// the Laplacian's error on rho g.r and the p_min bias of the gradient
+// (operators.hpp) drive a particle-scale instability growing at about
+// sqrt(0.4 g/l0) (30 1/s at l0 = 5 mm) even in a closed tank at rest. The
+// gradient of the correction is then
+//   grad p = s rho g + <grad q>,
+// with s = hydrostaticSupport(n/n0) and <grad q> of eq. (5): the p_j - p_min
+// form for particles inside the fluid and, for free-surface particles, the
+// p_j - p_i form (p_min of q would lift a surface particle standing above
+// its neighbours: its q = -rho g.r is then the largest). Surface wall
+// particles (dry walls) and dummies are left out of <grad q>. A particle at
+// rest in water at rest therefore feels exactly -g + g = 0.
+//
 // Wall and dummy velocities come from the wall motion and are used by the
 // viscous term, the divergence and the collisions.
+//
+// Time step: the MPS step needs a tighter limit than the Courant number
+// alone; with l0 = 5 mm a tank at rest stays at rest for dt <= 2e-4 s, while
+// at dt >= 5e-4 s free-surface particles start to clump after about a
+// second. Set controlDict maxDeltaT accordingly.
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
@@ -120,7 +146,7 @@ private:
     CellList cells_;
     NeighbourList neighbours_;
     std::vector<double> xBuilt_, yBuilt_, zBuilt_;
-    VectorField work_;
+    VectorField work_, surfaceGradient_;
     std::vector<double> divergence_;
     std::vector<double> dynamicPressure_;        // q = p - rho g.r
     std::vector<double> dirichlet_;              // q at p = 0

@@ -38,7 +38,7 @@ writeControl adjustableRunTime; writeInterval 0.01; adjustTimeStep yes; maxCo 0.
 functions
 {
     probes { type tankProbes; fields (p); sensors { P1 { location (0 0.025 0.02); } P2 { location (0.1 0.025 0.03); } } }
-    gauges { type tankWaveGauges; gauges { G1 { location (0.05 0.025 0); } } }
+    gauges { type tankWaveGauges; gauges { G1 { location (0.05 0.025); } } }
     other { type fieldMinMax; }
 }
 END
@@ -81,6 +81,7 @@ check '[ "$(grep -vc "^#" $p)" -eq $((steps + 1)) ]' "one line per step and one 
 check '[ "$(grep -v "^#" $p | awk "NF != 3" | wc -l)" -eq 0 ]' "three columns on every line"
 check '[ "$(tail -n 1 $p | awk "{print \$1}")" = "0.02" ]' "the last line is at endTime"
 e=run/postProcessing/gauges/0/elevation
+check '[ "$(sed -n 1p $e)" = "# Gauge 0 G1 (0.05 0.025)" ]' "gauge header: $(sed -n 1p $e)"
 check '[ "$(grep -vc "^#" $e)" -eq $((steps + 1)) ]' "gauge: one line per step and one at the start"
 check 'grep -v "^#" $e | head -n 1 | awk "{ exit !(\$1 == 0 && \$2 < 1e-12 && \$2 > -1e-12) }"' "gauge at rest at t = 0 reads 0: $(grep -v "^#" $e | head -n 1)"
 

@@ -68,6 +68,7 @@ TEST(caseReader, readsEveryFile)
     EXPECT_EQ(c.gauges[0].name, "waveGauges");
     EXPECT_EQ(c.gauges[0].gaugeNames, (std::vector<std::string>{"G1"}));
     EXPECT_EQ(c.gauges[0].locations, (std::vector<vec3>{{0.05, 0.332, 0}}));
+    EXPECT_EQ(c.gauges[0].stillLevel, c.tank.fillDepth);
     EXPECT_EQ(notes.skippedFunctions, (std::vector<std::string>{"minMax (fieldMinMax)"}));
     EXPECT_TRUE(notes.messages.empty());
 
@@ -123,6 +124,19 @@ TEST(caseReader, sensorsWithinOneSpacingOfTheTankAreAccepted)
     fixture.edit("system/controlDict", "location (0 0.332 0.25)", "location (-0.01 0.332 0.487)");
     const CaseDescription c = readCase(fixture.write());
     EXPECT_EQ(c.probes[0].locations[0], (vec3{-0.01, 0.332, 0.487}));
+}
+
+TEST(caseReader, gaugesTakeTwoOrThreeCoordinatesAndAStillLevel)
+{
+    CaseFixture fixture;
+    fixture.edit("system/controlDict", "G1  { location (0.05 0.332 0); }",
+                 "G1 { location (0.05 0.332); } G2 { location (0.4 0.3 0.1); }");
+    fixture.edit("system/controlDict", "type            tankWaveGauges;",
+                 "type tankWaveGauges; stillLevel 0.2; zMin 0; zMax 0.4;");
+    const CaseDescription c = readCase(fixture.write());
+    ASSERT_EQ(c.gauges.size(), 1u);
+    EXPECT_EQ(c.gauges[0].locations, (std::vector<vec3>{{0.05, 0.332, 0}, {0.4, 0.3, 0}}));
+    EXPECT_EQ(c.gauges[0].stillLevel, 0.2);
 }
 
 TEST(caseReader, olderTransportAndMotionLayouts)
@@ -230,6 +244,7 @@ INSTANTIATE_TEST_SUITE_P(controlDict, caseReaderErrors, ::testing::Values(
     BadCase{"system/controlDict", "location (0 0.332 0.25)", "location (-0.0101 0.332 0.25)", "location", "-0.0101", "sensor 'P1'"},
     BadCase{"system/controlDict", "location (0.05 0.332 0)", "location (1.5 0.332 0)", "location", "(1.5", "sensor 'G1' of 'waveGauges'"},
     BadCase{"system/controlDict", "location (0 0.332 0.25)", "location (0 0.332)", "location", "(0 0.332)", "expected a vector (x y z)"},
+    BadCase{"system/controlDict", "location (0.05 0.332 0)", "location (0.05)", "location", "(0.05)", "gauge 'G1' of 'waveGauges' needs (x y) or (x y z)"},
     BadCase{"system/controlDict", "P1  { location (0 0.332 0.25); }\n            P2  { location (0 0.332 0.35); }\n", "", "", "sensors\n", "'tankProbes' has no sensors"},
     BadCase{"system/controlDict", "P1  { location (0 0.332 0.25); }", "P1 (0 0 0);", "P1", "P1 (0 0 0)", "is a dictionary: P1 { location (x y z); }"},
     BadCase{"system/controlDict", "        type fieldMinMax;\n", "", "type", "minMax\n", "is undefined in dictionary 'functions.minMax'"},

@@ -75,6 +75,22 @@ TEST(sensorWriter, fileLayoutIsOpenFOAMsProbes)
     EXPECT_EQ(splitWords(lines[5])[0], "0.00123456789");  // time: 10 significant digits
 }
 
+TEST(sensorWriter, gaugeHeadersGiveXAndY)
+{
+    const TemporaryFolder tmp;
+    const std::string folder = newSensorFolder(tmp.path(), "waveGauges", 0);
+    {
+        SensorFileWriter w(folder, "elevation", {"G1", "G2"}, {{0.05, 0.1, 0}, {0.35, 0.1, 7}}, "Gauge", 2);
+        w.write(0, {0, -0.001});
+    }
+    const std::vector<std::string> lines = readLines(folder + "/elevation");
+    ASSERT_EQ(lines.size(), 4u);
+    EXPECT_EQ(lines[0], "# Gauge 0 G1 (0.05 0.1)");
+    EXPECT_EQ(lines[1], "# Gauge 1 G2 (0.35 0.1)");
+    EXPECT_EQ(splitWords(lines[2]), (std::vector<std::string>{"#", "Time", "G1", "G2"}));
+    EXPECT_EQ(splitWords(lines[3]), (std::vector<std::string>{"0", "0", "-0.001"}));
+}
+
 TEST(sensorWriter, neverOverwritesAndChecksColumns)
 {
     const TemporaryFolder tmp;

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <random>
 
 namespace mps
@@ -20,9 +21,10 @@ namespace
 
 TEST(PressurePoisson, SolutionSatisfiesTheDiscreteLaplacian)
 {
-    // A block whose outer layer is Dirichlet; the solved pressure, put back
-    // into eq. (6) (dummies excluded, surface at 0), reproduces the
-    // right-hand side of eq. (8).
+    // A jittered block whose outer layer is Dirichlet (with a non-zero,
+    // linear value); the solution, put back into eq. (6) with the Dirichlet
+    // values, reproduces the right-hand side of eq. (8), whose density term
+    // counts compression only.
     const double l0 = 0.005, rho = 1000, dt = 1e-3, gamma = 0.01;
     const int n = 16;
     Particles p = test::latticeBlock(2, l0, n, 1, n);
@@ -51,12 +53,15 @@ TEST(PressurePoisson, SolutionSatisfiesTheDiscreteLaplacian)
     source.deltaT = dt;
     source.sourceBlending = gamma;
     source.n0 = ref.n0;
-    source.densityTermThreshold = 0;  // everywhere, as the check below
     source.divergence = &div;
     source.numberDensity = &density;
-    std::vector<double> pressure(p.size(), 0.0);
+    std::vector<double> pressure(p.size(), 0.0), dirichlet(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        dirichlet[i] = 9810.0*p.z[i] - 2000.0*p.x[i];
+    }
     const LaplacianModel model = LaplacianModel::from(ref);
-    const PressureSolveReport report = ppe.solve(p, nb.list, model, source, pressure);
+    const PressureSolveReport report = ppe.solve(p, nb.list, model, source, dirichlet, pressure);
     EXPECT_TRUE(report.converged);
     EXPECT_EQ(report.closedUnknowns, 0u);
     EXPECT_EQ(report.unknowns, std::size_t((n - 2)*(n - 2)));
@@ -74,15 +79,16 @@ TEST(PressurePoisson, SolutionSatisfiesTheDiscreteLaplacian)
     {
         if (p.surface[i])
         {
-            EXPECT_EQ(pressure[i], 0.0);
+            EXPECT_EQ(pressure[i], dirichlet[i]);
             continue;
         }
-        const double rhs = (1 - gamma)*rho/dt*div[i] - gamma*rho/(dt*dt)*(density[i] - ref.n0)/ref.n0;
+        const double compression = std::max(0.0, density[i] - ref.n0)/ref.n0;
+        const double rhs = (1 - gamma)*rho/dt*div[i] - gamma*rho/(dt*dt)*compression;
         EXPECT_NEAR(lap[i], rhs, 1e-8*scale);
     }
 
     // warm start from the solution: nothing left to do
-    const PressureSolveReport again = ppe.solve(p, nb.list, model, source, pressure);
+    const PressureSolveReport again = ppe.solve(p, nb.list, model, source, dirichlet, pressure);
     EXPECT_LE(again.initialResidual, 1e-11);
     EXPECT_LE(again.iterations, 1);
 }
@@ -98,12 +104,12 @@ CaseDescription column()
 
 TEST(PressurePoisson, HydrostaticPressureAfterOneStepFromRest)
 {
-    // From rest with p = 0: u* = g dt everywhere in the fluid, 0 in the
-    // walls, so the source is the velocity jump at the bottom and the PPE
-    // returns the hydrostatic pressure at once. Free-surface particles are
-    // Dirichlet at their centres, l0/2 below the still-water level, so the
-    // solution is about rho g (h - l0/2): required within 5 % of rho g h for
-    // h >= d/2 (where the shift is at most 2.5 %).
+    // From rest with p = 0 the PPE returns the hydrostatic pressure at once
+    // (it is solved for p - rho g.r, see solver.hpp). Free-surface particles
+    // are Dirichlet at their centres, l0/2 below the still-water level, so
+    // the solution is rho g (h - l0/2): required within 5 % of rho g h for
+    // h >= d/2 (where that shift is at most 2.5 %), and the bottom wall
+    // layer, l0/2 below the bottom, reads rho g d.
     const CaseDescription c = column();
     Solver solver(c, generateParticles(c));
     const StepReport r = solver.advance(1.0);

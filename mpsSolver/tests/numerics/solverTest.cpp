@@ -74,12 +74,14 @@ TEST(Solver, ReportsStepTimeAndCourant)
 TEST(Solver, HydrostaticTankStaysAtRest)
 {
     // 2D, 0.1 m of water at l0 = 5 mm (20 x 20 fluid particles) in a
-    // 0.1 x 0.15 m tank, adaptive dt (maxCo 0.2, maxDeltaT 1 ms), 0.3 s
-    // from rest with p = 0. Required: no particle lost or outside the tank,
-    // spurious velocities below 2 % of sqrt(g d), and the bottom-wall
-    // pressure averaged over the last 0.1 s within 5 % of rho g d.
+    // 0.1 x 0.15 m tank, adaptive dt (maxCo 0.2, maxDeltaT 0.2 ms, the
+    // stable range at this spacing, see solver.hpp), 0.3 s from rest with
+    // p = 0. Required: no particle lost or outside the tank, spurious
+    // velocities below 2 % of sqrt(g d), and the bottom-wall pressure
+    // averaged over the last 0.1 s within 5 % of rho g d.
     const double d = 0.1, L = 0.1, H = 0.15;
-    const CaseDescription c = test::rectangularTank(2, 0.005, L, 0.05, H, d);
+    CaseDescription c = test::rectangularTank(2, 0.005, L, 0.05, H, d);
+    c.control.maxDeltaT = 2e-4;
     Solver solver(c, generateParticles(c));
     const std::size_t n = solver.particles().size();
     const double rhoG = c.water.rho*9.81;
@@ -166,6 +168,31 @@ TEST(Solver, UniformTankTranslationChangesNothingRelative)
         EXPECT_NEAR(b.z[i], a.z[i], 1e-9);
     }
     EXPECT_LT(worst, 1e-6);
+}
+
+TEST(Solver, ALoneParticleFallsFreely)
+{
+    // A droplet of one particle far from everything: no pressure support
+    // (hydrostaticSupport fades out at low number density), so it falls
+    // with g exactly.
+    CaseDescription c = test::rectangularTank(2, 0.005, 0.2, 0.05, 0.3, 0.0);
+    c.control.adjustTimeStep = false;
+    c.control.deltaT = 1e-3;
+    Particles p = generateParticles(c);
+    p.add(ParticleType::fluid, 0.1, 0.025, 0.25);
+    Solver solver(c, p);
+    for (int s = 0; s < 50; ++s)
+    {
+        solver.advance(1.0);
+    }
+    const Particles& q = solver.particles();
+    const std::size_t drop = q.size() - 1;
+    EXPECT_NEAR(q.w[drop], -9.81*0.05, 1e-12);
+    EXPECT_NEAR(q.u[drop], 0.0, 1e-15);
+    // r^{n+1} = r^n + dt u^{n+1}: z = z0 - g dt^2 N(N+1)/2
+    EXPECT_NEAR(q.z[drop], 0.25 - 9.81*1e-6*50*51/2, 1e-12);
+    EXPECT_EQ(hydrostaticSupport(0.1), 0.0);
+    EXPECT_EQ(hydrostaticSupport(0.6), 1.0);
 }
 
 TEST(Solver, RejectsInconsistentParticles)
