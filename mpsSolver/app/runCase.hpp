@@ -5,7 +5,7 @@
 
 #include "caseDescription.hpp"
 #include "logWriter.hpp"
-#include "motionLaw.H"
+#include "tankKinematics/motionLaw.H"
 
 #include <memory>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "motionReader.hpp"
-#include "motionLawFactory.H"
+#include "tankKinematics/motionLawFactory.H"
 
 #include <cctype>
 #include <cstdlib>

@@ -10,7 +10,7 @@
 #pragma once
 
 #include "foamDictionary.hpp"
-#include "motionLaw.H"
+#include "tankKinematics/motionLaw.H"
 
 #include <memory>
 #include <string>
