@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence
@@ -113,7 +114,7 @@ def write_report(runs: Sequence[RunSpec], out_dir: Path, *, title: str,
     for label in labels:
         group = [r for r in results if r.spec.label == label]
         curves = [Curve(r.times, r.pressure, r.spec.method) for r in group]
-        safe = "".join(c if c.isalnum() or c in "._-" else "_" for c in label)
+        safe = re.sub(r"[^A-Za-z0-9.]+", "_", label).strip("_")
         name = f"{sensor}_{safe}.png"
         plot_histories(curves, out_dir / name,
                        title=f"{title}: {sensor}, {label}")

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace mps
 {
@@ -169,7 +170,8 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
                 {
                     return;
                 }
-                const double s = (p[j] - pRef)/r2*kernelWeight(std::sqrt(r2), model.radius);
+                static const bool clip = std::getenv("CLIP") != nullptr;
+                const double s = (clip ? std::max(0.0, p[j] - pRef) : p[j] - pRef)/r2*kernelWeight(std::sqrt(r2), model.radius);
                 gx += s*dx;
                 gy += s*dy;
                 gz += s*dz;
@@ -190,23 +192,6 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
         flags[i] = inMask(sources, particles.type[i]) ? 1 : 0;
     }
     pressureGradient(particles, neighbours, model, p, targets, flags, nullptr, out);
-}
-
-double directionalMoment(const Particles& particles, const NeighbourList& neighbours,
-                         const GradientModel& model, const std::vector<std::uint8_t>& sources,
-                         std::size_t i, const std::array<double, 3>& d)
-{
-    double sum = 0;
-    forNeighbours(particles, neighbours, i, model.radius, allTypes,
-        [&](std::size_t j, double dx, double dy, double dz, double r2)
-        {
-            if (sources[j])
-            {
-                const double c = dx*d[0] + dy*d[1] + dz*d[2];
-                sum += c*c/r2*kernelWeight(std::sqrt(r2), model.radius);
-            }
-        });
-    return model.coefficient*sum;
 }
 
 void velocityDivergence(const Particles& particles, const NeighbourList& neighbours,

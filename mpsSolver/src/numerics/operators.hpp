@@ -119,13 +119,6 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
                       const GradientModel& model, const std::vector<double>& p,
                       TypeMask targets, TypeMask sources, VectorField& out);
 
-// D/n0 sum_j (e_ij.d)^2 W(r_ij) over the sources j of particle i, for a
-// unit vector d: the share of a linear field's gradient along d that eq. (5)
-// recovers (1 on a full lattice neighbourhood, 1/2 on a flat surface).
-double directionalMoment(const Particles& particles, const NeighbourList& neighbours,
-                         const GradientModel& model, const std::vector<std::uint8_t>& sources,
-                         std::size_t i, const std::array<double, 3>& d);
-
 // <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_ij|^2 W(r_ij), of the
 // particles' velocity.
 void velocityDivergence(const Particles& particles, const NeighbourList& neighbours,

@@ -7,6 +7,7 @@
 #include "surfaceDetection.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -277,12 +278,7 @@ StepReport Solver::advance(double maxStep)
     // 7. correction with grad p = s h + grad q
     updateGradientFlags();
     pressureGradient(p, neighbours_, gradientModel_, dynamicPressure_, fluidOnly,
-                     gradientSource_, nullptr, work_);
-    pressureGradient(p, neighbours_, gradientModel_, p.p, fluidOnly,
-                     gradientSource_, nullptr, surfaceGradient_);
-    const double gNorm = std::sqrt(g[0]*g[0] + g[1]*g[1] + g[2]*g[2]);
-    const std::array<double, 3> down{gNorm > 0 ? g[0]/gNorm : 0.0, gNorm > 0 ? g[1]/gNorm : 0.0,
-                                     gNorm > 0 ? g[2]/gNorm : 0.0};
+                     gradientSource_, &p.surface, work_);
     const double n0 = reference_.n0;
     const double factor = dt/rho;
     #pragma omp parallel for schedule(static)
@@ -293,16 +289,7 @@ StepReport Solver::advance(double maxStep)
         {
             continue;
         }
-        double s = hydrostaticSupport(p.numberDensity[i]/n0);
-        if (p.surface[i])
-        {
-            // grad p = <grad p> + (s - m) rho g, m the share of rho g that
-            // <grad p> already recovers on this neighbourhood
-            s -= directionalMoment(p, neighbours_, gradientModel_, gradientSource_, i, down);
-            work_.x[i] = surfaceGradient_.x[i];
-            work_.y[i] = surfaceGradient_.y[i];
-            work_.z[i] = surfaceGradient_.z[i];
-        }
+        const double s = hydrostaticSupport(p.numberDensity[i]/n0);
         const double du = dt*(1 - s)*g[0] - factor*work_.x[i];
         const double dv = planar ? 0.0 : dt*(1 - s)*g[1] - factor*work_.y[i];
         const double dw = dt*(1 - s)*g[2] - factor*work_.z[i];
@@ -337,8 +324,10 @@ void Solver::updateGradientFlags()
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
         const std::size_t i = static_cast<std::size_t>(ii);
+        static const bool wet = std::getenv("WET") != nullptr;
         gradientSource_[i] = p.type[i] == ParticleType::fluid
-            || (p.type[i] == ParticleType::wall && !p.surface[i]);
+            || (p.type[i] == ParticleType::wall && !p.surface[i]
+                && (!wet || p.numberDensity[i] >= case_.numerics.surfaceUpperThreshold*reference_.n0));
     }
 }
 

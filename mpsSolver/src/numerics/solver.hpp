@@ -146,7 +146,7 @@ private:
     CellList cells_;
     NeighbourList neighbours_;
     std::vector<double> xBuilt_, yBuilt_, zBuilt_;
-    VectorField work_, surfaceGradient_;
+    VectorField work_;
     std::vector<double> divergence_;
     std::vector<double> dynamicPressure_;        // q = p - rho g.r
     std::vector<double> dirichlet_;              // q at p = 0
