@@ -182,7 +182,7 @@ int main(int argc, char *argv[])
             {
                 #include "pEqn.H"
 
-                if (frame.velocityFromFlux())
+                if (frame.velocityFromFlux(mesh))
                 {
                     #include "UfromFlux.H"
                 }

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace mps
 {
@@ -170,8 +169,7 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
                 {
                     return;
                 }
-                static const bool clip = std::getenv("CLIP") != nullptr;
-                const double s = (clip ? std::max(0.0, p[j] - pRef) : p[j] - pRef)/r2*kernelWeight(std::sqrt(r2), model.radius);
+                const double s = (p[j] - pRef)/r2*kernelWeight(std::sqrt(r2), model.radius);
                 gx += s*dx;
                 gy += s*dy;
                 gz += s*dz;

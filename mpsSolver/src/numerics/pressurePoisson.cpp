@@ -246,7 +246,7 @@ PressureSolveReport PressurePoisson::solve(const Particles& particles,
         if (settings_.preconditioner == PressureSolverSettings::Preconditioner::incompleteCholesky)
         {
             Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
-                Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>> cg;
+                Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>> cg;
             cg.compute(A_);
             // a failed factorisation falls back to the diagonal
             if (cg.preconditioner().info() == Eigen::Success)

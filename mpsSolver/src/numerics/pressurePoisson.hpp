@@ -29,9 +29,9 @@
 // diagonal and phi_old/(c dt)^2 on the right-hand side, so the system stays
 // positive definite and the pressure level of such a cluster follows its
 // compression instead of drifting. It has no effect on clusters with a free
-// surface. Negative pressures are not clamped: with the repulsive gradient
-// form they do not cause clumping, and clamping did not change the
-// behaviour of the hydrostatic tests.
+// surface. Negative pressures are not clamped: the repulsive gradient form
+// keeps suction from clumping particles, and the hydrostatic tests need no
+// clamp.
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once

@@ -7,7 +7,6 @@
 #include "surfaceDetection.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -202,9 +201,9 @@ StepReport Solver::advance(double maxStep)
     // 2. neighbours at r^n
     buildNeighbours();
 
-    // 3. explicit viscosity: u** = u + dt nu lap u, r* = r + dt u**.
-    // Gravity is balanced by the hydrostatic part of the pressure and enters
-    // with it in the correction.
+    // 3. explicit viscosity: u* = u + dt nu lap u, r* = r + dt u*; gravity
+    // enters the correction together with the hydrostatic pressure
+    // that balances it.
     const double nu = case_.water.nu;
     velocityLaplacian(p, neighbours_, laplacianModel_, fluidOnly, allTypes, work_);
     #pragma omp parallel for schedule(static)
@@ -315,19 +314,21 @@ StepReport Solver::advance(double maxStep)
 
 void Solver::updateGradientFlags()
 {
-    // Dry walls (surface walls, above or away from the water) carry no
-    // pressure; their Dirichlet value would act as a free surface at their
-    // height. Dummies carry none either.
+    // Only walls under the water enter <grad q>: a surface wall (dry, above
+    // or away from the water) carries no pressure, and its Dirichlet value
+    // would act as a free surface at its height; a wall at the waterline
+    // (n < beta2 n0) has an incomplete neighbourhood and an unreliable
+    // pressure, which was found to pull surface particles together along
+    // the wall until they burst. Dummies carry no pressure.
     const Particles& p = particles_;
+    const double submerged = case_.numerics.surfaceUpperThreshold*reference_.n0;
     const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
         const std::size_t i = static_cast<std::size_t>(ii);
-        static const bool wet = std::getenv("WET") != nullptr;
         gradientSource_[i] = p.type[i] == ParticleType::fluid
-            || (p.type[i] == ParticleType::wall && !p.surface[i]
-                && (!wet || p.numberDensity[i] >= case_.numerics.surfaceUpperThreshold*reference_.n0));
+            || (p.type[i] == ParticleType::wall && !p.surface[i] && p.numberDensity[i] >= submerged);
     }
 }
 

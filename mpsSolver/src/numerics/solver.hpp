@@ -29,17 +29,20 @@
 // with s = hydrostaticSupport(n/n0) and <grad q> of eq. (5): the p_j - p_min
 // form for particles inside the fluid and, for free-surface particles, the
 // p_j - p_i form (p_min of q would lift a surface particle standing above
-// its neighbours: its q = -rho g.r is then the largest). Surface wall
-// particles (dry walls) and dummies are left out of <grad q>. A particle at
-// rest in water at rest therefore feels exactly -g + g = 0.
+// its neighbours: its q = -rho g.r is then the largest). Of the walls only
+// those under the water (not surface, n >= beta2 n0) enter <grad q>, and no
+// dummies. A particle at rest in water at rest therefore feels exactly
+// g - g = 0.
 //
 // Wall and dummy velocities come from the wall motion and are used by the
 // viscous term, the divergence and the collisions.
 //
-// Time step: the MPS step needs a tighter limit than the Courant number
-// alone; with l0 = 5 mm a tank at rest stays at rest for dt <= 2e-4 s, while
-// at dt >= 5e-4 s free-surface particles start to clump after about a
-// second. Set controlDict maxDeltaT accordingly.
+// Time step: the step needs a tighter limit than the Courant number alone.
+// A 2D tank at rest (l0 = 5 mm, 0.1 m of water) keeps its spurious speeds
+// below 5 mm/s for 4 s at dt = 2e-4 s; at 5e-4 s for 2 s and at 1e-3 s for
+// 1.2 s, after which particles at the waterline next to the side walls
+// start to bunch and the noise grows. Set controlDict maxDeltaT accordingly;
+// how the bound scales with l0 has not been measured.
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once

@@ -13,4 +13,7 @@ add_executable(test_numerics
 )
 target_link_libraries(test_numerics PRIVATE mpsNumerics GTest::gtest GTest::gtest_main)
 include(GoogleTest)
-gtest_discover_tests(test_numerics DISCOVERY_TIMEOUT 60)
+# Passive OpenMP waiting: the test machines share their cores, and spinning
+# threads then starve each other.
+gtest_discover_tests(test_numerics DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

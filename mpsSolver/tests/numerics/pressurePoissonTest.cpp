@@ -162,12 +162,17 @@ TEST(PressurePoisson, AFullClosedTankStaysSolvable)
 {
     // No free surface anywhere: the weak compressibility of the closed
     // cluster keeps the system definite; the pressure difference across the
-    // tank is still hydrostatic.
+    // tank is still hydrostatic, and the water stays at rest to the solver
+    // tolerance (about 1e-8 m/s here), as the hydrostatic part of the
+    // pressure is not left to the MPS operators.
     CaseDescription c = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.05, 0.05);
     c.control.adjustTimeStep = false;
     c.control.deltaT = 1e-3;
     Solver solver(c, generateParticles(c));
-    solver.advance(1.0);
+    for (int s = 0; s < 20; ++s)
+    {
+        solver.advance(1.0);
+    }
     const PressureSolveReport& r = solver.diagnostics().pressure;
     EXPECT_TRUE(r.converged);
     EXPECT_GT(r.closedUnknowns, 0u);
@@ -177,6 +182,7 @@ TEST(PressurePoisson, AFullClosedTankStaysSolvable)
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         ASSERT_TRUE(std::isfinite(p.p[i]));
+        EXPECT_LT(std::hypot(p.u[i], p.w[i]), 1e-6);
         if (p.type[i] != ParticleType::fluid || p.x0[i] < 0.02 || p.x0[i] > 0.03)
         {
             continue;

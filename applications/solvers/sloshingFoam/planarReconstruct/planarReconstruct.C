@@ -44,6 +44,53 @@ Foam::sloshing::fvc::emptyDirections(const fvMesh& mesh)
 }
 
 
+namespace Foam
+{
+namespace sloshing
+{
+    defineTypeNameAndDebug(planarReconstructTensor, 0);
+}
+}
+
+
+Foam::sloshing::planarReconstructTensor::planarReconstructTensor
+(
+    const fvMesh& mesh
+)
+:
+    MeshObject<fvMesh, Foam::MoveableMeshObject, planarReconstructTensor>(mesh),
+    Tplus_(mesh.nCells())
+{
+    calc();
+}
+
+
+void Foam::sloshing::planarReconstructTensor::calc()
+{
+    const fvMesh& mesh = mesh_;
+
+    const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
+    const tmp<volTensorField> tT(Foam::fvc::surfaceSum(SfHat*mesh.Sf()));
+    const tensorField& T = tT().primitiveField();
+
+    const tmp<tensorField> tnn(fvc::emptyDirections(mesh));
+    const tensorField& nn = tnn();
+
+    forAll(Tplus_, celli)
+    {
+        const scalar s = 0.5*tr(T[celli]);
+        Tplus_[celli] = inv(T[celli] + s*nn[celli]) - nn[celli]/s;
+    }
+}
+
+
+bool Foam::sloshing::planarReconstructTensor::movePoints()
+{
+    calc();
+    return true;
+}
+
+
 Foam::tmp<Foam::volVectorField>
 Foam::sloshing::fvc::reconstruct(const surfaceScalarField& ssf)
 {
@@ -54,16 +101,12 @@ Foam::sloshing::fvc::reconstruct(const surfaceScalarField& ssf)
         return Foam::fvc::reconstruct(ssf);
     }
 
-    const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
+    const tensorField& Tplus = planarReconstructTensor::New(mesh).Tplus();
 
-    const tmp<volTensorField> tT(Foam::fvc::surfaceSum(SfHat*mesh.Sf()));
-    const tensorField& T = tT().primitiveField();
-
-    const tmp<volVectorField> tb(Foam::fvc::surfaceSum(SfHat*ssf));
-    const vectorField& b = tb().primitiveField();
-
-    const tmp<tensorField> tnn(emptyDirections(mesh));
-    const tensorField& nn = tnn();
+    const tmp<volVectorField> tb
+    (
+        Foam::fvc::surfaceSum((mesh.Sf()/mesh.magSf())*ssf)
+    );
 
     tmp<volVectorField> trecon
     (
@@ -82,15 +125,7 @@ Foam::sloshing::fvc::reconstruct(const surfaceScalarField& ssf)
             extrapolatedCalculatedFvPatchField<vector>::typeName
         )
     );
-    vectorField& recon = trecon.ref().primitiveFieldRef();
-
-    forAll(recon, celli)
-    {
-        const scalar s = 0.5*tr(T[celli]);
-        const tensor Tplus(inv(T[celli] + s*nn[celli]) - nn[celli]/s);
-        recon[celli] = Tplus & b[celli];
-    }
-
+    trecon.ref().primitiveFieldRef() = Tplus & tb().primitiveField();
     trecon.ref().correctBoundaryConditions();
 
     return trecon;

@@ -23,6 +23,11 @@ Description
     the pseudo-inverse of T in the plane, whatever the plane's orientation.
     3D meshes use fvc::reconstruct unchanged.
 
+    T^+ depends on the geometry only: planarReconstructTensor keeps it on
+    the mesh and recomputes it when the mesh moves, so a reconstruction
+    costs one face sum and one product per cell (fvc::reconstruct inverts
+    the tensor at every call).
+
     The solver brings this namespace in with a block-scope alias
         namespace fvc = Foam::sloshing::fvc;
     so that interFoam's own pEqn.H, which calls fvc::reconstruct, is included
@@ -38,6 +43,7 @@ SourceFiles
 #define planarReconstruct_H
 
 #include "fvc.H"
+#include "MeshObject.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -45,6 +51,53 @@ namespace Foam
 {
 namespace sloshing
 {
+
+/*---------------------------------------------------------------------------*\
+                  Class planarReconstructTensor Declaration
+\*---------------------------------------------------------------------------*/
+
+class planarReconstructTensor
+:
+    public MeshObject<fvMesh, MoveableMeshObject, planarReconstructTensor>
+{
+    // Private data
+
+        //- Per cell: the pseudo-inverse of sum Sf Sf/|Sf| in the plane
+        tensorField Tplus_;
+
+
+    // Private Member Functions
+
+        void calc();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("planarReconstructTensor");
+
+
+    // Constructors
+
+        explicit planarReconstructTensor(const fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~planarReconstructTensor() = default;
+
+
+    // Member Functions
+
+        const tensorField& Tplus() const
+        {
+            return Tplus_;
+        }
+
+        //- Recompute for the moved mesh
+        virtual bool movePoints();
+};
+
+
 namespace fvc
 {
     using namespace Foam::fvc;

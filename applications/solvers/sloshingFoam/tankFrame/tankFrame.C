@@ -38,13 +38,16 @@ Foam::tankFrame::tankFrame(const Time& runTime)
     (
         frameTypeNames.getOrDefault("frame", dict_, frameType::movingMesh)
     ),
-    velocityFromFlux_(dict_.getOrDefault<bool>("velocityFromFlux", true)),
+    velocityFromFlux_
+    (
+        dict_.found("velocityFromFlux")
+      ? int(dict_.get<bool>("velocityFromFlux"))
+      : -1
+    ),
     law_(runTime)
 {
     Info<< "Frame: " << frameTypeNames[type_]
-        << ", tank motion: " << law_.type()
-        << ", cell velocity from face fluxes: "
-        << (velocityFromFlux_ ? "yes" : "no") << nl << endl;
+        << ", tank motion: " << law_.type() << nl << endl;
 }
 
 
@@ -101,6 +104,9 @@ Foam::autoPtr<Foam::dynamicFvMesh> Foam::tankFrame::newMesh() const
 
 void Foam::tankFrame::checkPlanar(const fvMesh& mesh) const
 {
+    Info<< "Cell velocity from the face fluxes: "
+        << (velocityFromFlux(mesh) ? "yes" : "no") << nl << endl;
+
     if (mesh.nGeometricD() == 3 || !law_.moving())
     {
         return;

@@ -10,7 +10,8 @@ Description
     sloshingProperties:
     \verbatim
     frame   movingMesh;     // movingMesh (default) | tankFixed
-    velocityFromFlux yes;   // cell velocity from the face fluxes (default)
+    velocityFromFlux yes;   // cell velocity from the face fluxes
+                            // (default: yes in 2D, no in 3D)
     \endverbatim
 
     - movingMesh: the mesh moves with the tank motion of constant/
@@ -81,8 +82,8 @@ private:
         frameType type_;
 
         //- Reconstruct the cell velocity from the face fluxes after each
-        //  pressure correction (see UfromFlux.H)
-        bool velocityFromFlux_;
+        //  pressure correction (see UfromFlux.H); -1: by the dimension
+        int velocityFromFlux_;
 
         //- The tank motion, from constant/dynamicMeshDict
         tankMotionLaw law_;
@@ -120,10 +121,15 @@ public:
             return type_ == frameType::tankFixed;
         }
 
-        //- Cell velocity from the face fluxes?
-        bool velocityFromFlux() const
+        //- Cell velocity from the face fluxes? Unless the dictionary says,
+        //  in 2D only: it removes the cell-to-cell pattern of a rotating 2D
+        //  tank, while 3D pitching on a moving mesh runs better without it
+        bool velocityFromFlux(const fvMesh& mesh) const
         {
-            return velocityFromFlux_;
+            return
+                velocityFromFlux_ < 0
+              ? mesh.nGeometricD() == 2
+              : velocityFromFlux_ == 1;
         }
 
         //- The motion law
