@@ -393,6 +393,22 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_dambreak(args) -> int:
+    from .dambreak import write_report as dambreak_report
+    def pairs(items):
+        out = []
+        for item in items or []:
+            if "|" not in item:
+                raise CliError(f"'{item}': expected LABEL|CASE")
+            label, case = item.split("|", 1)
+            out.append((label, case))
+        return out
+    lines = dambreak_report(args.output, pairs(args.front), pairs(args.pressure),
+                            args.data, threshold=args.threshold)
+    print("\n".join(lines))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog=PROG,
@@ -525,6 +541,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--note", action="append")
     p.add_argument("-o", "--output", required=True, metavar="DIR")
     p.set_defaults(func=cmd_report)
+
+    p = sub.add_parser("dambreak", help="dam-break report: surge front and "
+                       "wall pressure against the experiments")
+    p.add_argument("--front", action="append", metavar="LABEL|CASE",
+                   help="a Koshizuka & Oka run (frontGauges)")
+    p.add_argument("--pressure", action="append", metavar="LABEL|CASE",
+                   help="a Lobovsky run (tankProbes P1)")
+    p.add_argument("--data", required=True, help="the damBreak data folder")
+    p.add_argument("--threshold", type=float, default=0.002,
+                   help="water height [m] below which the floor is dry")
+    p.add_argument("-o", "--output", required=True, metavar="DIR")
+    p.set_defaults(func=cmd_dambreak)
     return parser
 
 
