@@ -161,6 +161,37 @@ void Solver::updateSurface()
     detectSurface(particles_, neighbours_, reference_,
                   SurfaceCriteria::from(reference_, case_.numerics),
                   particles_.numberDensity, particles_.surface);
+    // Wall particles: wet (a fluid particle within the number-density
+    // radius) walls carry a solved pressure, dry ones are at p = 0. The
+    // number-density and eq. (9) criteria are not applied to walls: at the
+    // waterline a wall particle lacks the neighbours above it and would be
+    // taken as free surface, p = 0, so that the wall stops pushing on the
+    // fluid particles next to it, which the interior pressure then drives
+    // into the wall (they bunch there).
+    Particles& p = particles_;
+    const double r2max = reference_.numberDensityRadius*reference_.numberDensityRadius;
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        if (p.type[i] != ParticleType::wall)
+        {
+            continue;
+        }
+        bool wet = false;
+        for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i) && !wet; ++k)
+        {
+            const std::size_t j = static_cast<std::size_t>(neighbours_.neighbour(k));
+            if (p.type[j] != ParticleType::fluid)
+            {
+                continue;
+            }
+            const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+            wet = dx*dx + dy*dy + dz*dz < r2max;
+        }
+        p.surface[i] = wet ? 0 : 1;
+    }
 }
 
 StepReport Solver::advance(double maxStep)
