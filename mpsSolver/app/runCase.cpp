@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "runCase.hpp"
+#include "foamDictionary.hpp"
+#include "foamError.hpp"
 
 #include "particleGeneration.hpp"
 #include "sensorSampling.hpp"
@@ -10,7 +12,9 @@
 #include "writeSchedule.hpp"
 #include "xdmfIndex.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <optional>
@@ -174,6 +178,82 @@ private:
     XdmfIndex index_;
 };
 
+// The initial free surface of system/setAlphaFieldDict, which the VOF
+// solver's setAlphaField reads: type plane is the still level (fillDepth);
+// type sin (Allrun -tilt) is z = origin.z + amplitude sin(2 pi (x - origin.x)/period)
+// along direction (1 0 0) with up (0 0 1), the linear first sloshing mode.
+struct InitialSurface
+{
+    bool wavy = false;
+    double originX = 0, originZ = 0, amplitude = 0, period = 1;
+
+    double level(double x) const
+    {
+        return originZ + amplitude*std::sin(2*M_PI*(x - originX)/period);
+    }
+};
+
+InitialSurface readInitialSurface(const std::string& caseDir)
+{
+    InitialSurface surface;
+    const std::filesystem::path path = std::filesystem::path(caseDir) / "system" / "setAlphaFieldDict";
+    if (!std::filesystem::is_regular_file(path))
+    {
+        return surface;
+    }
+    const Dictionary d = Dictionary::read(path.string());
+    if (d.getOrDefault<std::string>("type", "plane") != "sin")
+    {
+        return surface;
+    }
+    const vec3 direction = d.get<vec3>("direction");
+    const vec3 up = d.getOrDefault<vec3>("up", vec3{0, 0, 1});
+    if (!(direction[0] > 0 && direction[1] == 0 && direction[2] == 0))
+    {
+        throwKeywordError(d.lookupEntry("direction").where(), "direction",
+            "sloshingMPS fills a sin surface along x only: direction must be (1 0 0)");
+    }
+    if (!(up[0] == 0 && up[1] == 0 && up[2] > 0))
+    {
+        throwKeywordError(d.lookupEntry("up").where(), "up",
+            "sloshingMPS fills a sin surface with up (0 0 1) only");
+    }
+    const vec3 origin = d.get<vec3>("origin");
+    surface.wavy = true;
+    surface.originX = origin[0];
+    surface.originZ = origin[2];
+    surface.amplitude = d.get<double>("amplitude");
+    surface.period = d.get<double>("period");
+    if (!(surface.period > 0))
+    {
+        throwKeywordError(d.lookupEntry("period").where(), "period", "must be positive");
+    }
+    return surface;
+}
+
+// The particles at t = 0: below the initial surface of setAlphaFieldDict
+Particles initialParticles(const CaseDescription& c)
+{
+    const InitialSurface surface = readInitialSurface(c.caseDir);
+    if (!surface.wavy)
+    {
+        return generateParticles(c);
+    }
+    // fill to the crest, then keep the fluid below the surface
+    CaseDescription filled = c;
+    filled.tank.fillDepth = std::min(c.tank.height, surface.originZ + std::abs(surface.amplitude));
+    const Particles all = generateParticles(filled);
+    Particles kept;
+    for (std::size_t i = 0; i < all.size(); ++i)
+    {
+        if (all.type[i] != ParticleType::fluid || all.z[i] < surface.level(all.x[i]))
+        {
+            kept.add(all.type[i], all.x[i], all.y[i], all.z[i]);
+        }
+    }
+    return kept;
+}
+
 double cpuSeconds()
 {
     return static_cast<double>(std::clock())/CLOCKS_PER_SEC;
@@ -215,7 +295,7 @@ void runCase
         return;
     }
 
-    Particles particles = restart ? std::move(restart->particles) : generateParticles(c);
+    Particles particles = restart ? std::move(restart->particles) : initialParticles(c);
     log.line("Particles: " + std::to_string(particles.size()));
     Solver solver(c, std::move(particles));
     if (restart)

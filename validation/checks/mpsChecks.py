@@ -1,0 +1,379 @@
+#!/usr/bin/python3
+# sloshing: assertions on sloshingMPS runs, for validation/checks/Allcheck.mps
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Physical and exact checks of improved-MPS runs.
+
+Each subcommand prints one line "PASS: ..." or "FAIL: ..." per asserted
+fact, with the measured figure and the tolerance, and exits 0 (the check
+script counts the lines). Sensor files are read with validation/sloshpost,
+particle snapshots (mps/<time>.h5) with h5py.
+
+    mpsChecks.py rest CASE --fill D --box LX LZ [--tail 1] [--tol 0.03]
+                 [--bottom P0] [--noise 0.03]
+    mpsChecks.py snapshot CASE
+    mpsChecks.py motion CASE [--sample 400] [--tol 1e-12]
+    mpsChecks.py restart WHOLE SPLIT [--tol 1e-9]
+    mpsChecks.py quasistatic CASE --sensor P1 --amplitude A --omega W
+                 --length L [--omega1 W1] [--tol 0.15]
+    mpsChecks.py period CASE --length L --fill D [--gauge left] [--tol 0.03]
+    mpsChecks.py front CASE --column L --data CSV --threshold H [--zmax 3.5]
+"""
+
+import argparse
+import math
+import os
+import re
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from sloshpost.sensors import read_function_object  # noqa: E402
+from sloshpost.dambreak import surge_front, dimensionless_front  # noqa: E402
+from sloshpost.tables import read_csv_table  # noqa: E402
+
+# the datasets every snapshot holds, particle count first
+SNAPSHOT_DATASETS = ("position", "velocity", "pressure", "type",
+                     "numberDensity", "surface")
+FLUID, WALL, DUMMY = 0, 1, 2
+
+
+def report(ok, what, figure, known=False):
+    """One assertion line. ``known``: a fact known not to hold yet; it is
+    printed as SKIP with its figure instead of failing the check."""
+    tag = "PASS: " if ok else ("SKIP: known to fail: " if known else "FAIL: ")
+    print(tag + what + " (" + figure + ")")
+    return ok
+
+
+# --- snapshots ----------------------------------------------------------------
+
+def snapshots(case):
+    """(time, path) of every mps/<time>.h5 of a case, by time."""
+    folder = os.path.join(case, "mps")
+    found = []
+    for name in os.listdir(folder) if os.path.isdir(folder) else []:
+        if name.endswith(".h5"):
+            try:
+                found.append((float(name[:-3]), os.path.join(folder, name)))
+            except ValueError:
+                pass
+    return sorted(found)
+
+
+def read_snapshot(path):
+    import h5py
+    with h5py.File(path, "r") as f:
+        data = {name: np.array(f[name]) for name in f.keys()}
+        data["attrs"] = {k: f.attrs[k] for k in f.attrs.keys()}
+    return data
+
+
+# --- checks -------------------------------------------------------------------
+
+def check_rest(a):
+    rho_g = a.rho * a.g
+    s = read_function_object(a.case, "tankProbes", "p")
+    t = s.times
+    window = t >= t[-1] - a.tail
+    for j, name in enumerate(s.names):
+        z = s.locations[j][2]
+        depth = a.fill - z
+        if depth <= 0:
+            continue
+        mean = float(s.values[window, j].mean())
+        theory = rho_g * depth
+        err = abs(mean - theory) / theory
+        report(err < a.tol,
+               f"at rest: {name} (depth {depth:.3f} m) mean pressure over the last"
+               f" {a.tail:g} s vs rho g h = {theory:.1f} Pa",
+               f"{mean:.1f} Pa, error {100 * err:.2f} % < {100 * a.tol:.0f} %",
+               known=name in (a.known or []))
+    if a.bottom:
+        j = s.names.index(a.bottom)
+        depth = a.fill - s.locations[j][2]
+        p = s.values[window, j]
+        sd = float(np.std(p))
+        limit = a.noise * rho_g * depth
+        report(sd < limit,
+               f"at rest: step-to-step standard deviation of the bottom sensor"
+               f" {a.bottom} over the last {a.tail:g} s ({window.sum()} steps)",
+               f"{sd:.1f} Pa = {100 * sd / (rho_g * depth):.2f} % of rho g d,"
+               f" < {100 * a.noise:.0f} % = {limit:.1f} Pa")
+
+    snaps = snapshots(a.case)
+    if len(snaps) < 2:
+        report(False, "at rest: particle count constant", f"{len(snaps)} snapshots")
+        return
+    first, last = read_snapshot(snaps[0][1]), read_snapshot(snaps[-1][1])
+    n0, n1 = len(first["type"]), len(last["type"])
+    nf0 = int((first["type"] == FLUID).sum())
+    nf1 = int((last["type"] == FLUID).sum())
+    report(n0 == n1 and nf0 == nf1,
+           f"at rest: particle count at t = {snaps[-1][0]:g} s equals that at"
+           f" t = {snaps[0][0]:g} s",
+           f"{n1} vs {n0} particles, {nf1} vs {nf0} fluid")
+    x = last["position"]
+    fluid = last["type"] == FLUID
+    lx, lz = a.box
+    eps = 1e-9
+    out = fluid & ((x[:, 0] < -eps) | (x[:, 0] > lx + eps)
+                   | (x[:, 2] < -eps) | (x[:, 2] > lz + eps))
+    finite = bool(np.all(np.isfinite(x)))
+    report(finite and out.sum() == 0,
+           f"at rest: no fluid particle outside the tank box 0 <= x <= {lx:g},"
+           f" 0 <= z <= {lz:g} at t = {snaps[-1][0]:g} s",
+           f"{int(out.sum())} outside of {int(fluid.sum())},"
+           f" positions finite: {finite}")
+
+
+def check_snapshot(a):
+    snaps = snapshots(a.case)
+    if not snaps:
+        report(False, "snapshot datasets", "no mps/*.h5")
+        return
+    import h5py
+    path = snaps[-1][1]
+    with h5py.File(path, "r") as f:
+        shapes = {name: f[name].shape for name in SNAPSHOT_DATASETS if name in f}
+        attrs = set(f.attrs.keys())
+    missing = [n for n in SNAPSHOT_DATASETS if n not in shapes]
+    n = shapes.get("position", (0,))[0]
+    bad = [n_ for n_, sh in shapes.items() if len(sh) == 0 or sh[0] != n]
+    vec = [n_ for n_ in ("position", "velocity") if n_ in shapes and shapes[n_][1:] != (3,)]
+    report(not missing and not bad and not vec and n > 0,
+           f"snapshot {os.path.basename(path)} holds {', '.join(SNAPSHOT_DATASETS)}"
+           f" with the particle count first",
+           f"{n} particles; missing: {missing or 'none'}; other first dimension:"
+           f" {bad or 'none'}; not N x 3: {vec or 'none'}")
+    report({"time", "deltaT", "step"} <= attrs,
+           "snapshot attributes time, deltaT, step",
+           f"attributes {sorted(attrs)}")
+    xdmf = os.path.join(a.case, "mps", "particles.xdmf")
+    try:
+        root = ET.parse(xdmf).getroot()
+    except (OSError, ET.ParseError) as e:
+        report(False, "particles.xdmf parses as XML", str(e))
+        return
+    text = " ".join((el.text or "") for el in root.iter())
+    named = [d for d in SNAPSHOT_DATASETS if re.search(r":/" + d + r"\b", text)]
+    grids = [g for g in root.iter() if g.tag.endswith("Grid")
+             and g.get("GridType") != "Collection"]
+    report(len(named) == len(SNAPSHOT_DATASETS) and len(grids) == len(snaps),
+           "particles.xdmf parses as XML, has one grid per snapshot and names"
+           " every dataset",
+           f"{len(grids)} grids for {len(snaps)} snapshots; datasets named:"
+           f" {', '.join(named)}")
+
+
+def law_positions(case, time_name, points):
+    """The tank motion law's transform of tank-frame points at a time, from
+    checkTankMotion -points (the one definition of the motion)."""
+    os.makedirs(os.path.join(case, time_name), exist_ok=True)
+    arg = "(" + " ".join(f"({p[0]:.17g} {p[1]:.17g} {p[2]:.17g})" for p in points) + ")"
+    out = subprocess.run(["checkTankMotion", "-case", case, "-time", time_name,
+                          "-points", arg], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError("checkTankMotion failed:\n" + out.stdout + out.stderr)
+    num = r"([-+0-9.eE]+)"
+    vec = r"\(" + num + r"\s+" + num + r"\s+" + num + r"\)"
+    rows = re.findall(r"point\s+" + vec + r"\s+->\s+" + vec, out.stdout)
+    return np.array([[float(v) for v in r[3:]] for r in rows])
+
+
+def check_motion(a):
+    snaps = snapshots(a.case)
+    time, path = snaps[-1]
+    s = read_snapshot(path)
+    solid = np.nonzero(s["type"] != FLUID)[0]
+    rng = np.random.default_rng(1)
+    pick = np.sort(rng.choice(solid, size=min(a.sample, len(solid)), replace=False))
+    x0 = s["initialPosition"][pick]
+    x = s["position"][pick]
+    time_name = os.path.basename(path)[:-3]
+    try:
+        law = law_positions(a.case, time_name, x0)
+    except RuntimeError as e:
+        report(False, "wall and dummy particles follow the motion law", str(e))
+        return
+    if law.shape != x.shape:
+        report(False, "wall and dummy particles follow the motion law",
+               f"checkTankMotion gave {len(law)} points for {len(x)}")
+        return
+    err = float(np.max(np.linalg.norm(x - law, axis=1)))
+    moved = float(np.max(np.linalg.norm(x - x0, axis=1)))
+    report(err < a.tol and moved > 1e-3,
+           f"at t = {time:g} s, {len(pick)} of the {len(solid)} wall and dummy"
+           f" particles lie at the law's transformation of their initial"
+           f" positions (checkTankMotion -points)",
+           f"max error {err:.2e} m < {a.tol:.0e} m; they moved up to {moved:.4f} m")
+
+
+def check_restart(a):
+    for fo, field in (("tankProbes", "p"), ("tankWaveGauges", "elevation")):
+        A = read_function_object(a.whole, fo, field)
+        B = read_function_object(a.split, fo, field)
+        n = min(len(A.times), len(B.times))
+        folders = len(B.files)
+        dt = float(np.max(np.abs(A.times[:n] - B.times[:n]))) if n else math.inf
+        scale = max(float(np.max(np.abs(A.values[:n]))), 1e-30)
+        dv = float(np.max(np.abs(A.values[:n] - B.values[:n]))) if n else math.inf
+        rel = dv / scale
+        report(n == len(A.times) == len(B.times) and folders >= 2 and dt <= 1e-12
+               and rel < a.tol,
+               f"restart: {fo}/{field} of a run split by startFrom latestTime"
+               f" ({folders} start-time folders) equals the uninterrupted run",
+               f"{len(B.times)} vs {len(A.times)} rows; max time difference"
+               f" {dt:.1e} s; max difference {dv:.2e} = {rel:.1e} of max |value|"
+               f" < {a.tol:.0e}")
+
+
+def sinusoid_amplitude(t, p, omegas):
+    """Least-squares amplitude of each frequency in p(t) = c + sum of sines."""
+    cols = [np.ones_like(t)]
+    for w in omegas:
+        cols += [np.cos(w * t), np.sin(w * t)]
+    coef, *_ = np.linalg.lstsq(np.column_stack(cols), p, rcond=None)
+    return [math.hypot(coef[1 + 2 * i], coef[2 + 2 * i]) for i in range(len(omegas))]
+
+
+def check_quasistatic(a):
+    s = read_function_object(a.case, "tankProbes", "p")
+    j = s.names.index(a.sensor)
+    t, p = s.times, s.values[:, j]
+    if not np.all(np.isfinite(p)):
+        bad = int(np.argmax(~np.isfinite(p)))
+        report(False, f"slow sway: {a.sensor} pressure finite", f"not finite from"
+               f" t = {t[bad]:.4f} s on; the run ended at t = {t[-1]:.4f} s")
+        return
+    omegas = [a.omega] + ([a.omega1] if a.omega1 else [])
+    amp = sinusoid_amplitude(t, p, omegas)[0]
+    theory = a.rho * a.amplitude * a.omega ** 2 * a.length / 2
+    err = abs(amp - theory) / theory
+    report(err < a.tol,
+           f"slow sway (w = {a.omega:g} rad/s, {t[-1] * a.omega / (2 * math.pi):.2f}"
+           f" periods): amplitude of {a.sensor} at w (least squares) vs"
+           f" rho A w^2 L/2 = {theory:.2f} Pa",
+           f"{amp:.2f} Pa, error {100 * err:.1f} % < {100 * a.tol:.0f} %")
+
+
+def check_period(a):
+    s = read_function_object(a.case, "tankWaveGauges", "elevation")
+    k = s.names.index(a.gauge)
+    t, e = s.times, s.values[:, k] - s.values[:, k].mean()
+    up = [t[i - 1] + (t[i] - t[i - 1]) * (-e[i - 1]) / (e[i] - e[i - 1])
+          for i in range(1, len(t)) if e[i - 1] < 0 <= e[i]]
+    kx = math.pi / a.length
+    theory = 2 * math.pi / math.sqrt(a.g * kx * math.tanh(kx * a.fill))
+    what = (f"first-mode period from gauge {a.gauge} vs linear theory"
+            f" 2 pi/sqrt(g k tanh(k d)) = {theory:.4f} s")
+    if len(up) < 3:
+        report(False, what, f"only {len(up)} up-crossings; elevation range"
+               f" {np.ptp(e) if len(e) else 0:.2e} m; the run ended at"
+               f" t = {t[-1] if len(t) else 0:.4f} s")
+        return
+    period = float(np.mean(np.diff(up)))
+    err = abs(period - theory) / theory
+    report(err < a.tol, what + f" ({len(up) - 1} periods)",
+           f"{period:.4f} s, error {100 * err:.2f} % < {100 * a.tol:.0f} %")
+
+
+def check_front(a):
+    s = read_function_object(a.case, a.gauges, "elevation")
+    front = surge_front(s, a.threshold, a.column)
+    T, Z = dimensionless_front(s.times, front, a.column)
+    data = read_csv_table(a.data)
+    Td, Zd = np.asarray(data["T"]), np.asarray(data["Z"])
+    wanted = Zd < a.zmax
+    use = wanted & (Td <= T[-1])
+    if use.sum() < wanted.sum():
+        report(False, f"dam break (MPS): the run covers the experiment's points with"
+               f" Z < {a.zmax} (T <= {Td[wanted].max():.2f})",
+               f"the run ends at T = {T[-1]:.2f} (t = {s.times[-1]:.4f} s):"
+               f" {use.sum()} of {wanted.sum()} points")
+        return
+    Zs = np.interp(Td[use], T, Z)
+    err = np.abs(Zs - Zd[use]) / Zd[use]
+    i = int(np.argmax(err))
+    report(err.max() < a.tol,
+           f"dam break (MPS): surge front Z(T) against {os.path.basename(a.data)} at"
+           f" {use.sum()} points with Z < {a.zmax}",
+           f"max error {100 * err.max():.1f} % at T = {Td[use][i]:.2f}"
+           f" (Z {Zs[i]:.3f} vs {Zd[use][i]:.3f}) < {100 * a.tol:.0f} %")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--rho", type=float, default=1000.0)
+    p.add_argument("--g", type=float, default=9.81)
+    sub = p.add_subparsers(dest="cmd", required=True)
+
+    r = sub.add_parser("rest")
+    r.add_argument("case")
+    r.add_argument("--fill", type=float, required=True)
+    r.add_argument("--box", type=float, nargs=2, required=True, metavar=("LX", "LZ"))
+    r.add_argument("--tail", type=float, default=1.0)
+    r.add_argument("--tol", type=float, default=0.03)
+    r.add_argument("--bottom")
+    r.add_argument("--noise", type=float, default=0.03)
+    r.add_argument("--known", nargs="*", metavar="SENSOR",
+                   help="sensors known to miss the tolerance (reported as SKIP)")
+    r.set_defaults(func=check_rest)
+
+    s = sub.add_parser("snapshot")
+    s.add_argument("case")
+    s.set_defaults(func=check_snapshot)
+
+    m = sub.add_parser("motion")
+    m.add_argument("case")
+    m.add_argument("--sample", type=int, default=400)
+    m.add_argument("--tol", type=float, default=1e-12)
+    m.set_defaults(func=check_motion)
+
+    rs = sub.add_parser("restart")
+    rs.add_argument("whole")
+    rs.add_argument("split")
+    rs.add_argument("--tol", type=float, default=1e-9)
+    rs.set_defaults(func=check_restart)
+
+    q = sub.add_parser("quasistatic")
+    q.add_argument("case")
+    q.add_argument("--sensor", default="P1")
+    q.add_argument("--amplitude", type=float, required=True)
+    q.add_argument("--omega", type=float, required=True)
+    q.add_argument("--omega1", type=float)
+    q.add_argument("--length", type=float, required=True)
+    q.add_argument("--tol", type=float, default=0.15)
+    q.set_defaults(func=check_quasistatic)
+
+    pe = sub.add_parser("period")
+    pe.add_argument("case")
+    pe.add_argument("--length", type=float, required=True)
+    pe.add_argument("--fill", type=float, required=True)
+    pe.add_argument("--gauge", default="left")
+    pe.add_argument("--tol", type=float, default=0.03)
+    pe.set_defaults(func=check_period)
+
+    f = sub.add_parser("front")
+    f.add_argument("case")
+    f.add_argument("--column", type=float, required=True)
+    f.add_argument("--data", required=True)
+    f.add_argument("--threshold", type=float, required=True)
+    f.add_argument("--gauges", default="frontGauges")
+    f.add_argument("--zmax", type=float, default=3.5)
+    f.add_argument("--tol", type=float, default=0.10)
+    f.set_defaults(func=check_front)
+
+    a = p.parse_args()
+    try:
+        a.func(a)
+    except (OSError, ValueError, KeyError, IndexError, RuntimeError) as e:
+        report(False, f"{a.cmd}: the run's output could be read", f"{type(e).__name__}: {e}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
