@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "tankProbes.H"
+#include "namedLocations.H"
 #include "foamMotionSource.H"
 #include "volFields.H"
 #include "emptyPolyPatch.H"
@@ -46,45 +47,20 @@ Foam::tensor Foam::functionObjects::tankProbes::planeProjection() const
 
 void Foam::functionObjects::tankProbes::readSensors(const dictionary& dict)
 {
-    const dictionary& sensorsDict = dict.subDict("sensors");
+    wordList names;
+    const UPtrList<const dictionary> sensors
+    (
+        namedLocations
+        (
+            dict, "sensors", "sensor", type() + " '" + name() + "'",
+            "{ location (x y z); }", names
+        )
+    );
 
-    DynamicList<word> names;
-    DynamicList<point> locations;
-
-    for (const entry& e : sensorsDict)
+    pointField locations(sensors.size());
+    forAll(sensors, i)
     {
-        if (!e.isDict())
-        {
-            FatalIOErrorInFunction(sensorsDict)
-                << "sensor '" << e.keyword() << "' of " << type() << " '"
-                << name() << "' is not a dictionary; expected "
-                << e.keyword() << " { location (x y z); }" << nl
-                << exit(FatalIOError);
-        }
-
-        const dictionary& sensorDict = e.dict();
-        for (const entry& se : sensorDict)
-        {
-            if (se.keyword() != "location")
-            {
-                FatalIOErrorInFunction(sensorDict)
-                    << "unknown keyword '" << se.keyword() << "' in sensor '"
-                    << e.keyword() << "' of " << type() << " '" << name()
-                    << "' (a sensor has only 'location')" << nl
-                    << exit(FatalIOError);
-            }
-        }
-
-        names.append(e.keyword());
-        locations.append(sensorDict.get<point>("location"));
-    }
-
-    if (names.empty())
-    {
-        FatalIOErrorInFunction(sensorsDict)
-            << "keyword 'sensors' of " << type() << " '" << name()
-            << "' lists no sensor" << nl
-            << exit(FatalIOError);
+        locations[i] = sensors[i].get<point>("location");
     }
 
     names_.transfer(names);

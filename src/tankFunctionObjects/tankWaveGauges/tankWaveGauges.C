@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "tankWaveGauges.H"
+#include "namedLocations.H"
 #include "foamMotionSource.H"
 #include "volFields.H"
 #include "processorPolyPatch.H"
@@ -28,55 +29,29 @@ namespace functionObjects
 
 void Foam::functionObjects::tankWaveGauges::readGauges(const dictionary& dict)
 {
-    const dictionary& gaugesDict = dict.subDict("gauges");
+    wordList names;
+    const UPtrList<const dictionary> gauges
+    (
+        namedLocations
+        (
+            dict, "gauges", "gauge", type() + " '" + name() + "'",
+            "{ location (x y); }", names
+        )
+    );
 
-    DynamicList<word> names;
-    DynamicList<scalarList> given;
-
-    for (const entry& e : gaugesDict)
+    List<scalarList> given(gauges.size());
+    forAll(gauges, i)
     {
-        if (!e.isDict())
-        {
-            FatalIOErrorInFunction(gaugesDict)
-                << "gauge '" << e.keyword() << "' of " << type() << " '"
-                << name() << "' is not a dictionary; expected "
-                << e.keyword() << " { location (x y); }" << nl
-                << exit(FatalIOError);
-        }
-
-        const dictionary& gaugeDict = e.dict();
-        for (const entry& ge : gaugeDict)
-        {
-            if (ge.keyword() != "location")
-            {
-                FatalIOErrorInFunction(gaugeDict)
-                    << "unknown keyword '" << ge.keyword() << "' in gauge '"
-                    << e.keyword() << "' of " << type() << " '" << name()
-                    << "' (a gauge has only 'location')" << nl
-                    << exit(FatalIOError);
-            }
-        }
-
-        const scalarList location(gaugeDict.get<scalarList>("location"));
+        const scalarList location(gauges[i].get<scalarList>("location"));
         if (location.size() != 2 && location.size() != 3)
         {
-            FatalIOErrorInFunction(gaugeDict)
-                << "keyword 'location' of gauge '" << e.keyword() << "' of "
+            FatalIOErrorInFunction(gauges[i])
+                << "keyword 'location' of gauge '" << names[i] << "' of "
                 << type() << " '" << name() << "' must be (x y) or (x y z),"
                 << " not " << location << nl
                 << exit(FatalIOError);
         }
-
-        names.append(e.keyword());
-        given.append(scalarList(SubList<scalar>(location, 2)));
-    }
-
-    if (names.empty())
-    {
-        FatalIOErrorInFunction(gaugesDict)
-            << "keyword 'gauges' of " << type() << " '" << name()
-            << "' lists no gauge" << nl
-            << exit(FatalIOError);
+        given[i] = scalarList(SubList<scalar>(location, 2));
     }
 
     names_.transfer(names);
