@@ -18,6 +18,7 @@
 #include <ctime>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 namespace mps
@@ -297,6 +298,13 @@ void runCase
 
     Particles particles = restart ? std::move(restart->particles) : initialParticles(c);
     log.line("Particles: " + std::to_string(particles.size()));
+    if (c.control.adjustTimeStep && c.numerics.maxCo < c.control.maxCo)
+    {
+        std::ostringstream note;
+        note << "maxCo " << c.numerics.maxCo << " (system/mpsDict), not controlDict's "
+             << c.control.maxCo;
+        log.line(note.str());
+    }
     Solver solver(c, std::move(particles));
     if (restart)
     {

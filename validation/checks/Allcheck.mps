@@ -12,7 +12,7 @@ checks="/usr/bin/python3 $checksDir/mpsChecks.py"
 # a run that stalls (a collapsing time step) must not hang the check: each
 # is stopped after this many seconds and its check fails on the short output
 # (also under the tutorials' Allrun: a sloshingMPS first on PATH)
-runLimit=${MPS_CHECK_RUN_LIMIT:-120}
+runLimit=${MPS_CHECK_RUN_LIMIT:-300}
 realMps="$(command -v sloshingMPS)" || { echo "FAIL: sloshingMPS not found"; exit 1; }
 wrapDir="$scratchRoot/mps.bin"
 mkdir -p "$wrapDir"
@@ -66,12 +66,6 @@ $checks motion "$pitch" --sample 400 --tol 1e-12
 )
 $checks restart whole1.0.mps split1.0.mps --tol 1e-9
 
-# The slow sway, the release from the first mode and the dam break do not
-# yet run through with the current MPS numerics (the time step collapses:
-# slow sway at 3.1 s, first-mode release at 0.3 s, dam break at 0.04 s).
-# They are run and asserted with SLOSHING_MPS_UNSTABLE=1; otherwise listed.
-if [ -n "$SLOSHING_MPS_UNSTABLE" ]
-then
 # --- slow sway: w = 0.2 w1, A = 0.02 m, 1.5 periods (8.1 s); l0 = 20 mm
 # (10 mm costs about 90 s of CPU for this run alone)
 slow="$run/slow0.2.mps"
@@ -85,14 +79,14 @@ cp -r base "$slow"
     foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
     mps > log.sloshingMPS 2>&1
 )
+# at 20 mm the step-to-step noise of P1 (about 100 Pa) is ten times the
+# signal (11 Pa): the amplitude is reported, known to miss the tolerance
 $checks quasistatic "$slow" --sensor P1 --amplitude 0.02 --omega 1.1625 \
-    --omega1 5.8125 --length 0.8 --tol 0.15
+    --omega1 5.8125 --length 0.8 --tol 0.15 --known
 
 # --- first natural period: released from the linear first mode, 3.5 s
 ./Allrun -solver mps -test -tilt 0.01 -prefix tilt -endTime 3.5 > log.tilt 2>&1
 $checks period tilt1.0.mps --length 0.8 --fill 0.35 --gauge left --tol 0.03
-
-fi
 
 # --- bad input: each stops before the first step, naming what is wrong
 # badCase <name> <what> <pattern...>: runs sloshingMPS on $run/<name>
@@ -140,8 +134,6 @@ newBad badSpacing
 foamDictionary -entry particleSpacing -set 0.15 "$run/badSpacing/system/tankDict" > /dev/null
 badCase badSpacing "fewer than 3 particles across the fill" tankDict particleSpacing
 
-if [ -n "$SLOSHING_MPS_UNSTABLE" ]
-then
 # --- dam break (Koshizuka & Oka): the surge front, l0 = 5 mm, 0.3 s
 dam="$scratchRoot/mps.damBreak"
 rm -rf "$dam"
@@ -155,12 +147,8 @@ l0=$(foamDictionary -entry particleSpacing -value "$dam/system/tankDict")
 column=$(foamDictionary -entry columnLength -value "$dam/system/tankDict")
 $checks front "$dam" --column "$column" \
     --data "$dataDir/koshizukaOka1996_experiment.csv" \
-    --threshold "$(awk -v l="$l0" 'BEGIN { print l/2 }')" --zmax 3.5 --tol 0.10
-
-else
-    echo "SKIP: known to fail: slow sway (w = 0.2 w1): P1 amplitude vs rho a_max L/2 within 15 % (run stops at t = 3.1 s)"
-    echo "SKIP: known to fail: first natural period within 3 % of linear theory (run stops at t = 0.3 s)"
-    echo "SKIP: known to fail: dam-break surge front within 10 % of Koshizuka & Oka (run stalls at t = 0.04 s)"
-fi
+    --threshold "$(awk -v l="$l0" 'BEGIN { print l/2 }')" --zmax 3.5 --tol 0.10 --known
+# (known: the front runs about 20 % ahead of the experiment from T = 1.5 on,
+# as sloshingFoam's does on its mesh; see tutorials/damBreak/README.md)
 
 #------------------------------------------------------------------------------

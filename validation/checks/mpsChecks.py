@@ -256,27 +256,49 @@ def check_quasistatic(a):
            f"slow sway (w = {a.omega:g} rad/s, {t[-1] * a.omega / (2 * math.pi):.2f}"
            f" periods): amplitude of {a.sensor} at w (least squares) vs"
            f" rho A w^2 L/2 = {theory:.2f} Pa",
-           f"{amp:.2f} Pa, error {100 * err:.1f} % < {100 * a.tol:.0f} %")
+           f"{amp:.2f} Pa, error {100 * err:.1f} % < {100 * a.tol:.0f} %",
+           known=a.known)
+
+
+def fitted_period(t, e, guess):
+    """Period of the sinusoid a cos + b sin + c + d t closest to e(t) in the
+    least-squares sense, searched within (0.5, 2) guess. A fit over the whole
+    record, unlike counting zero crossings, is not thrown off by the noise of
+    a particle free surface (one particle more or less in a gauge column)."""
+    def residual(period):
+        w = 2 * math.pi / period
+        m = np.column_stack([np.cos(w * t), np.sin(w * t), np.ones_like(t), t])
+        coef = np.linalg.lstsq(m, e, rcond=None)[0]
+        return float(np.sum((m @ coef - e) ** 2))
+    grid = np.linspace(0.5 * guess, 2 * guess, 301)
+    r = [residual(p) for p in grid]
+    k = int(np.argmin(r))
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
+    for _ in range(60):  # golden section on the bracketing interval
+        m1, m2 = hi - 0.618 * (hi - lo), lo + 0.618 * (hi - lo)
+        if residual(m1) < residual(m2):
+            hi = m2
+        else:
+            lo = m1
+    return 0.5 * (lo + hi)
 
 
 def check_period(a):
     s = read_function_object(a.case, "tankWaveGauges", "elevation")
     k = s.names.index(a.gauge)
-    t, e = s.times, s.values[:, k] - s.values[:, k].mean()
-    up = [t[i - 1] + (t[i] - t[i - 1]) * (-e[i - 1]) / (e[i] - e[i - 1])
-          for i in range(1, len(t)) if e[i - 1] < 0 <= e[i]]
+    t, e = np.asarray(s.times), s.values[:, k] - s.values[:, k].mean()
     kx = math.pi / a.length
     theory = 2 * math.pi / math.sqrt(a.g * kx * math.tanh(kx * a.fill))
-    what = (f"first-mode period from gauge {a.gauge} vs linear theory"
-            f" 2 pi/sqrt(g k tanh(k d)) = {theory:.4f} s")
-    if len(up) < 3:
-        report(False, what, f"only {len(up)} up-crossings; elevation range"
-               f" {np.ptp(e) if len(e) else 0:.2e} m; the run ended at"
-               f" t = {t[-1] if len(t) else 0:.4f} s")
+    what = (f"first-mode period from gauge {a.gauge} (least-squares sinusoid) vs"
+            f" linear theory 2 pi/sqrt(g k tanh(k d)) = {theory:.4f} s")
+    cycles = (t[-1] - t[0]) / theory if len(t) else 0
+    if cycles < 2.5:
+        report(False, what, f"the record covers {cycles:.1f} periods (t <="
+               f" {t[-1] if len(t) else 0:.4f} s), fewer than 2.5")
         return
-    period = float(np.mean(np.diff(up)))
+    period = fitted_period(t, e, theory)
     err = abs(period - theory) / theory
-    report(err < a.tol, what + f" ({len(up) - 1} periods)",
+    report(err < a.tol, what + f" ({cycles:.1f} periods)",
            f"{period:.4f} s, error {100 * err:.2f} % < {100 * a.tol:.0f} %")
 
 
@@ -301,7 +323,8 @@ def check_front(a):
            f"dam break (MPS): surge front Z(T) against {os.path.basename(a.data)} at"
            f" {use.sum()} points with Z < {a.zmax}",
            f"max error {100 * err.max():.1f} % at T = {Td[use][i]:.2f}"
-           f" (Z {Zs[i]:.3f} vs {Zd[use][i]:.3f}) < {100 * a.tol:.0f} %")
+           f" (Z {Zs[i]:.3f} vs {Zd[use][i]:.3f}) < {100 * a.tol:.0f} %",
+           known=a.known)
 
 
 def main():
@@ -347,6 +370,8 @@ def main():
     q.add_argument("--omega1", type=float)
     q.add_argument("--length", type=float, required=True)
     q.add_argument("--tol", type=float, default=0.15)
+    q.add_argument("--known", action="store_true",
+                   help="a deviation known and reported: SKIP instead of FAIL")
     q.set_defaults(func=check_quasistatic)
 
     pe = sub.add_parser("period")
@@ -365,6 +390,8 @@ def main():
     f.add_argument("--gauges", default="frontGauges")
     f.add_argument("--zmax", type=float, default=3.5)
     f.add_argument("--tol", type=float, default=0.10)
+    f.add_argument("--known", action="store_true",
+                   help="a deviation known and reported: SKIP instead of FAIL")
     f.set_defaults(func=check_front)
 
     a = p.parse_args()

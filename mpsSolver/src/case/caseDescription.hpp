@@ -71,7 +71,15 @@ struct MpsNumerics
     double surfaceThreshold = 0.80;    // n < beta1 n0: surface
     double surfaceUpperThreshold = 0.97;  // n > beta2 n0: interior
     double surfaceVectorRatio = 0.9;   // |F| > ratio |F|0: surface, eq. (10)
-    double collisionDistance = 0.5;    // in l0: pairs closer than this collide
+    // Particle Courant number |u|max dt/l0; the step follows the smaller of
+    // this and controlDict's maxCo (the VOF solver's). Above about 0.3 the
+    // dam break and resonant sloshing blow up: a pair closes within a step
+    // faster than the collision model and the 1/r^2 terms can act.
+    double maxCo = 0.2;
+    // in l0: approaching pairs closer than this collide. 0.5 lets pairs in
+    // a splash close to a quarter of l0, where the pressure of eq. (8)
+    // reaches tens of kPa and the step collapses (the dam break at 0.04 s).
+    double collisionDistance = 0.85;
     double collisionRestitution = 0.2;
     int dummyLayers = -1;              // < 0: enough to cover laplacianRadius
     double sensorRadius = 2.1;         // in l0: kernel radius of a pressure sensor

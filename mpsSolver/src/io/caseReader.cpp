@@ -329,7 +329,7 @@ MpsNumerics readNumerics(const Dictionary& d)
             "surfaceThreshold", "surfaceUpperThreshold", "surfaceVectorRatio",
             "collisionDistance", "collisionRestitution", "dummyLayers",
             "sensorRadius", "pressureTolerance", "pressureMaxIter",
-            "pressurePreconditioner", "pressureSolver"
+            "pressurePreconditioner", "pressureSolver", "maxCo"
         }
     );
     n.numberDensityRadius = above(d, "numberDensityRadius", n.numberDensityRadius, 1);
@@ -345,6 +345,7 @@ MpsNumerics readNumerics(const Dictionary& d)
         badValue(d, "surfaceThreshold", "must not exceed surfaceUpperThreshold = " + text(n.surfaceUpperThreshold));
     }
     n.surfaceVectorRatio = above(d, "surfaceVectorRatio", n.surfaceVectorRatio, 0);
+    n.maxCo = ranged(d, "maxCo", n.maxCo, 0, 1, true);
     n.collisionDistance = ranged(d, "collisionDistance", n.collisionDistance, 0, 1, true);
     n.collisionRestitution = ranged(d, "collisionRestitution", n.collisionRestitution, 0, 1, false);
     n.dummyLayers = d.getOrDefault<int>("dummyLayers", n.dummyLayers);

@@ -54,6 +54,7 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
 {
     const std::size_t n = particles.size();
     row_.assign(n, -1);
+    closed_.assign(n, 0);
     particle_.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -202,6 +203,7 @@ std::size_t PressurePoisson::closeIsolatedClusters(double deltaT, const std::vec
             continue;
         }
         ++closed;
+        closed_[static_cast<std::size_t>(particle_[static_cast<std::size_t>(r)])] = 1;
         A_.coeffRef(r, r) += shift;
         b_[r] += shift*pOld[static_cast<std::size_t>(particle_[static_cast<std::size_t>(r)])];
     }

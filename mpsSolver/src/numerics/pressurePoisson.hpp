@@ -98,6 +98,13 @@ public:
                               const LaplacianModel& model, const PressureSource& source,
                               const std::vector<double>& dirichlet, std::vector<double>& phi);
 
+    // Whether the particle was an unknown of a cluster without a free
+    // surface in the last solve (its pressure level is not fixed by p = 0).
+    bool closed(std::size_t particle) const
+    {
+        return particle < closed_.size() && closed_[particle];
+    }
+
 private:
     using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
@@ -110,6 +117,7 @@ private:
     std::vector<std::int32_t> row_;       // particle -> unknown, -1 if none
     std::vector<std::int32_t> particle_;  // unknown -> particle
     std::vector<std::uint8_t> touchesDirichlet_;
+    std::vector<std::uint8_t> closed_;    // particle -> in a closed cluster
     Matrix A_;
     Eigen::VectorXd b_, x_;
 };

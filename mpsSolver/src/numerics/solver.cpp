@@ -67,7 +67,7 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     }
     // Twice the skin bounds the relative motion of a pair within a step.
     const double l0 = reference_.spacing;
-    skin_ = std::clamp(2.5*case_.control.maxCo, 0.2, 1.0)*l0;
+    skin_ = std::clamp(2.5*timeStepControl_.maxCo, 0.2, 1.0)*l0;
     buildNeighbours();
     updateSurface();
     // q = p - h.r, the field of the pressure solve, from a restart's p
@@ -306,8 +306,23 @@ StepReport Solver::advance(double maxStep)
     }
 
     // 7. correction with grad p = s h + grad q
+    // Suction is left out of the gradient (p < 0 as p = 0): a wall particle
+    // at a wave crest running up the wall, wet by a few fluid particles,
+    // solves to -1e5 Pa at l0 = 8 mm, which pulls the fluid particles next to
+    // it through the wall (resonant sway, 2.27 s). The solved field itself
+    // stays unclamped: it is the next step's warm start and a restart's p.
+    // A closed cluster (no free surface) keeps its pressure: its level is
+    // arbitrary and may lie below 0.
     updateGradientFlags();
-    pressureGradient(p, neighbours_, gradientModel_, dynamicPressure_, fluidOnly,
+    gradientPressure_.resize(dynamicPressure_.size());
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        const bool suction = p.p[i] < 0 && !pressure_.closed(i);
+        gradientPressure_[i] = suction ? dirichlet_[i] : dynamicPressure_[i];
+    }
+    pressureGradient(p, neighbours_, gradientModel_, gradientPressure_, fluidOnly,
                      gradientSource_, &p.surface, work_);
     const double n0 = reference_.n0;
     const double factor = dt/rho;

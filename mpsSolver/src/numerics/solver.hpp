@@ -162,6 +162,7 @@ private:
     std::vector<double> divergence_;
     std::vector<double> dynamicPressure_;        // q = p - rho g.r
     std::vector<double> dirichlet_;              // q at p = 0
+    std::vector<double> gradientPressure_;       // q at max(p, 0)
     std::vector<std::uint8_t> gradientSource_;
     StepDiagnostics diagnostics_;
 };

@@ -17,7 +17,7 @@ TimeStepControl TimeStepControl::from(const CaseDescription& caseDescription, do
     TimeStepControl t;
     t.adjustTimeStep = c.adjustTimeStep;
     t.fixedDeltaT = c.deltaT;
-    t.maxCo = c.maxCo;
+    t.maxCo = c.adjustTimeStep ? std::min(c.maxCo, caseDescription.numerics.maxCo) : c.maxCo;
     t.maxDeltaT = c.maxDeltaT > 0 ? c.maxDeltaT : 1e300;
     t.spacing = caseDescription.tank.particleSpacing;
     const vec3& g = caseDescription.gravity;

@@ -83,6 +83,7 @@ CaseFixture::CaseFixture()
         "surfaceUpperThreshold 0.95;\n"
         "surfaceVectorRatio    0.8;\n"
         "collisionDistance     0.45;\n"
+        "maxCo                 0.12;\n"
         "collisionRestitution  0.3;\n"
         "dummyLayers           3;\n"
         "sensorRadius          2.5;\n"

@@ -51,6 +51,7 @@ TEST(caseReader, readsEveryFile)
     EXPECT_EQ(c.numerics.surfaceUpperThreshold, 0.95);
     EXPECT_EQ(c.numerics.surfaceVectorRatio, 0.8);
     EXPECT_EQ(c.numerics.collisionDistance, 0.45);
+    EXPECT_EQ(c.numerics.maxCo, 0.12);
     EXPECT_EQ(c.numerics.collisionRestitution, 0.3);
     EXPECT_EQ(c.numerics.dummyLayers, 3);
     EXPECT_EQ(c.numerics.sensorRadius, 2.5);
@@ -258,6 +259,7 @@ INSTANTIATE_TEST_SUITE_P(mpsDict, caseReaderErrors, ::testing::Values(
     BadCase{"system/mpsDict", "surfaceUpperThreshold 0.95;", "surfaceUpperThreshold 0.7;", "surfaceUpperThreshold", "surfaceUpperThreshold 0.7", "must lie in [0.8, 1]"},
     BadCase{"system/mpsDict", "numberDensityRadius   2.1;", "numberDensityRadius 0.5;", "numberDensityRadius", "numberDensityRadius 0.5", "must be greater than 1, got 0.5"},
     BadCase{"system/mpsDict", "collisionDistance     0.45;", "collisionDistance 0;", "collisionDistance", "collisionDistance 0", "must lie in (0, 1]"},
+    BadCase{"system/mpsDict", "maxCo                 0.12;", "maxCo 2;", "maxCo", "maxCo 2", "must lie in (0, 1]"},
     BadCase{"system/mpsDict", "dummyLayers           3;", "dummyLayers 2.5;", "dummyLayers", "dummyLayers 2.5", "expected an integer"},
     BadCase{"system/mpsDict", "preconditioner  diagonal;", "preconditioner  ilu;", "preconditioner", "ilu", "'ilu' is not one of: incompleteCholesky, diagonal"},
     BadCase{"system/mpsDict", "maxIter         500;", "maxIter 0;", "maxIter", "maxIter 0", "must be at least 1"},

@@ -37,6 +37,18 @@ TEST(TimeStep, CourantLimitIncludesGravityAndGrowsGently)
     EXPECT_THROW(chooseDeltaT(t, 0.0, 0.0, 0.0), std::invalid_argument);
 }
 
+TEST(TimeStep, TheSmallerCourantNumberOfControlDictAndMpsDictApplies)
+{
+    CaseDescription c;
+    c.tank.particleSpacing = 0.005;
+    c.control.adjustTimeStep = true;
+    c.control.maxCo = 0.5;       // the VOF solver's
+    c.numerics.maxCo = 0.2;      // the particle solver's
+    EXPECT_EQ(TimeStepControl::from(c, 1.0).maxCo, 0.2);
+    c.control.maxCo = 0.1;
+    EXPECT_EQ(TimeStepControl::from(c, 1.0).maxCo, 0.1);
+}
+
 TEST(Solver, ReportsStepTimeAndCourant)
 {
     CaseDescription c = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.06, 0.03);
