@@ -88,6 +88,13 @@ $checks quasistatic "$slow" --sensor P1 --amplitude 0.02 --omega 1.1625 \
 ./Allrun -solver mps -test -tilt 0.01 -prefix tilt -endTime 3.5 > log.tilt 2>&1
 $checks period tilt1.0.mps --length 0.8 --fill 0.35 --gauge left --tol 0.03
 
+# --- resonant sway, w/w1 = 1.0, 3 s at l0 = 10 mm: runs through, keeps its
+# particles and its water inside the tank. Known: a jet on the lid can push
+# a particle through the lid's single wall layer (one of 4400 at 8 mm, 4 s).
+./Allrun -solver mps -no-report -test -prefix resonance -endTime 3 > log.resonance 2>&1
+$checks contained resonance1.0.mps --end 3 --box 0.8 0.5 \
+    --what "resonant sway (w/w1 = 1.0, l0 = 10 mm)" --known
+
 # --- bad input: each stops before the first step, naming what is wrong
 # badCase <name> <what> <pattern...>: runs sloshingMPS on $run/<name>
 badCase()

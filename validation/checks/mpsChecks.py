@@ -239,6 +239,41 @@ def sinusoid_amplitude(t, p, omegas):
     return [math.hypot(coef[1 + 2 * i], coef[2 + 2 * i]) for i in range(len(omegas))]
 
 
+def check_contained(a):
+    """A moving-tank run reached its end time, kept every particle, and
+    every fluid particle lies inside the tank box in the tank frame (the
+    rigid motion fitted to the wall and dummy particles, Kabsch)."""
+    snaps = snapshots(a.case)
+    if not snaps or snaps[-1][0] < a.end - 1e-9:
+        report(False, f"{a.what}: the run reaches t = {a.end:g} s",
+               f"last snapshot at t = {snaps[-1][0] if snaps else 0:g} s")
+        return
+    first, last = read_snapshot(snaps[0][1]), read_snapshot(snaps[-1][1])
+    n0, n1 = len(first["type"]), len(last["type"])
+    report(n0 == n1, f"{a.what}: particle count at t = {snaps[-1][0]:g} s equals"
+           f" that at t = 0", f"{n1} vs {n0}")
+    x = last["position"]
+    solid = last["type"] != FLUID
+    p0 = last["initialPosition"][solid]
+    p1 = x[solid]
+    c0, c1 = p0.mean(axis=0), p1.mean(axis=0)
+    u, _, vt = np.linalg.svd((p0 - c0).T @ (p1 - c1))
+    d = np.sign(np.linalg.det(vt.T @ u.T))
+    rot = vt.T @ np.diag([1.0, 1.0, d]) @ u.T        # p1 = rot (p0 - c0) + c1
+    tank = (x - c1) @ rot + c0                        # back to the tank frame
+    fluid = last["type"] == FLUID
+    lx, lz = a.box
+    eps = 1e-9
+    out = fluid & ((tank[:, 0] < -eps) | (tank[:, 0] > lx + eps)
+                   | (tank[:, 2] < -eps) | (tank[:, 2] > lz + eps))
+    finite = bool(np.all(np.isfinite(x)))
+    report(finite and out.sum() == 0,
+           f"{a.what}: no fluid particle outside the tank 0 <= x <= {lx:g},"
+           f" 0 <= z <= {lz:g} (tank frame) at t = {snaps[-1][0]:g} s",
+           f"{int(out.sum())} outside of {int(fluid.sum())}, positions finite: {finite}",
+           known=a.known and finite)
+
+
 def check_quasistatic(a):
     s = read_function_object(a.case, "tankProbes", "p")
     j = s.names.index(a.sensor)
@@ -361,6 +396,15 @@ def main():
     rs.add_argument("split")
     rs.add_argument("--tol", type=float, default=1e-9)
     rs.set_defaults(func=check_restart)
+
+    ct = sub.add_parser("contained")
+    ct.add_argument("case")
+    ct.add_argument("--end", type=float, required=True)
+    ct.add_argument("--box", type=float, nargs=2, required=True, metavar=("LX", "LZ"))
+    ct.add_argument("--what", default="moving tank")
+    ct.add_argument("--known", action="store_true",
+                    help="particles through a wall are known: SKIP instead of FAIL")
+    ct.set_defaults(func=check_contained)
 
     q = sub.add_parser("quasistatic")
     q.add_argument("case")
