@@ -71,6 +71,16 @@ def read_snapshot(path):
     return data
 
 
+def fluid_outside(x, types, box, eps=1e-9):
+    """(fluid particles outside 0 <= x <= LX, 0 <= z <= LZ, fluid particles,
+    all positions finite)."""
+    lx, lz = box
+    fluid = types == FLUID
+    out = fluid & ((x[:, 0] < -eps) | (x[:, 0] > lx + eps)
+                   | (x[:, 2] < -eps) | (x[:, 2] > lz + eps))
+    return int(out.sum()), int(fluid.sum()), bool(np.all(np.isfinite(x)))
+
+
 # --- checks -------------------------------------------------------------------
 
 def check_rest(a):
@@ -116,17 +126,11 @@ def check_rest(a):
            f" t = {snaps[0][0]:g} s",
            f"{n1} vs {n0} particles, {nf1} vs {nf0} fluid")
     x = last["position"]
-    fluid = last["type"] == FLUID
-    lx, lz = a.box
-    eps = 1e-9
-    out = fluid & ((x[:, 0] < -eps) | (x[:, 0] > lx + eps)
-                   | (x[:, 2] < -eps) | (x[:, 2] > lz + eps))
-    finite = bool(np.all(np.isfinite(x)))
-    report(finite and out.sum() == 0,
-           f"at rest: no fluid particle outside the tank box 0 <= x <= {lx:g},"
-           f" 0 <= z <= {lz:g} at t = {snaps[-1][0]:g} s",
-           f"{int(out.sum())} outside of {int(fluid.sum())},"
-           f" positions finite: {finite}")
+    out, fluid, finite = fluid_outside(x, last["type"], a.box)
+    report(finite and out == 0,
+           f"at rest: no fluid particle outside the tank box 0 <= x <= {a.box[0]:g},"
+           f" 0 <= z <= {a.box[1]:g} at t = {snaps[-1][0]:g} s",
+           f"{out} outside of {fluid}, positions finite: {finite}")
 
 
 def check_snapshot(a):
@@ -261,16 +265,11 @@ def check_contained(a):
     d = np.sign(np.linalg.det(vt.T @ u.T))
     rot = vt.T @ np.diag([1.0, 1.0, d]) @ u.T        # p1 = rot (p0 - c0) + c1
     tank = (x - c1) @ rot + c0                        # back to the tank frame
-    fluid = last["type"] == FLUID
-    lx, lz = a.box
-    eps = 1e-9
-    out = fluid & ((tank[:, 0] < -eps) | (tank[:, 0] > lx + eps)
-                   | (tank[:, 2] < -eps) | (tank[:, 2] > lz + eps))
-    finite = bool(np.all(np.isfinite(x)))
-    report(finite and out.sum() == 0,
-           f"{a.what}: no fluid particle outside the tank 0 <= x <= {lx:g},"
-           f" 0 <= z <= {lz:g} (tank frame) at t = {snaps[-1][0]:g} s",
-           f"{int(out.sum())} outside of {int(fluid.sum())}, positions finite: {finite}",
+    out, fluid, finite = fluid_outside(tank, last["type"], a.box)
+    report(finite and out == 0,
+           f"{a.what}: no fluid particle outside the tank 0 <= x <= {a.box[0]:g},"
+           f" 0 <= z <= {a.box[1]:g} (tank frame) at t = {snaps[-1][0]:g} s",
+           f"{out} outside of {fluid}, positions finite: {finite}",
            known=a.known and finite)
 
 
