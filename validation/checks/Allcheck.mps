@@ -66,21 +66,21 @@ $checks motion "$pitch" --sample 400 --tol 1e-12
 )
 $checks restart whole1.0.mps split1.0.mps --tol 1e-9
 
-# --- slow sway: w = 0.2 w1, A = 0.02 m, 1.5 periods (8.1 s); l0 = 20 mm
-# (10 mm costs about 90 s of CPU for this run alone)
+# --- slow sway: w = 0.2 w1, A = 0.02 m, 1.5 periods (8.1 s); l0 = 10 mm
+# (about 2 min of CPU; at 20 mm the sensor noise, about 100 Pa, buries the
+# 11 Pa signal)
 slow="$run/slow0.2.mps"
 cp -r base "$slow"
 (
     cd "$slow" || exit 1
-    foamDictionary -entry particleSpacing -set 0.02 system/tankDict > /dev/null
+    foamDictionary -entry particleSpacing -set 0.01 system/tankDict > /dev/null
     foamDictionary -entry swayMotionCoeffs/omega -set 1.1625 \
         constant/dynamicMeshDict > /dev/null
     foamDictionary -entry endTime -set 8.1 system/controlDict > /dev/null
     foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
     mps > log.sloshingMPS 2>&1
 )
-# at 20 mm the step-to-step noise of P1 (about 100 Pa) is ten times the
-# signal (11 Pa): the amplitude is reported, known to miss the tolerance
+# known: P1 reads 12.9 Pa, 19 % above rho A w^2 L/2 = 10.8 Pa
 $checks quasistatic "$slow" --sensor P1 --amplitude 0.02 --omega 1.1625 \
     --omega1 5.8125 --length 0.8 --tol 0.15 --known
 
@@ -89,11 +89,10 @@ $checks quasistatic "$slow" --sensor P1 --amplitude 0.02 --omega 1.1625 \
 $checks period tilt1.0.mps --length 0.8 --fill 0.35 --gauge left --tol 0.03
 
 # --- resonant sway, w/w1 = 1.0, 3 s at l0 = 10 mm: runs through, keeps its
-# particles and its water inside the tank. Known: a jet on the lid can push
-# a particle through the lid's single wall layer (one of 4400 at 8 mm, 4 s).
+# particles and its water inside the tank
 ./Allrun -solver mps -no-report -test -prefix resonance -endTime 3 > log.resonance 2>&1
 $checks contained resonance1.0.mps --end 3 --box 0.8 0.5 \
-    --what "resonant sway (w/w1 = 1.0, l0 = 10 mm)" --known
+    --what "resonant sway (w/w1 = 1.0, l0 = 10 mm)"
 
 # --- bad input: each stops before the first step, naming what is wrong
 # badCase <name> <what> <pattern...>: runs sloshingMPS on $run/<name>
@@ -155,6 +154,7 @@ column=$(foamDictionary -entry columnLength -value "$dam/system/tankDict")
 $checks front "$dam" --column "$column" \
     --data "$dataDir/koshizukaOka1996_experiment.csv" \
     --threshold "$(awk -v l="$l0" 'BEGIN { print l/2 }')" --zmax 3.5 --tol 0.10 --known
+$checks contained "$dam" --end 0.3 --box 0.584 0.35 --what "dam break"
 # (known: the front runs about 20 % ahead of the experiment from T = 1.5 on,
 # as sloshingFoam's does on its mesh; see tutorials/damBreak/README.md)
 

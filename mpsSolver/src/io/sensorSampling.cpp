@@ -54,7 +54,7 @@ double samplePressure(const Particles& particles, const vec3& point, double radi
             continue;
         }
         const double w = kernelWeight(std::sqrt(r2), radius);
-        weighted += w*particles.p[i];
+        weighted += w*std::fmax(particles.p[i], 0.0);
         weights += w;
     }
     return weights > 0 ? weighted/weights : 0;

@@ -30,7 +30,8 @@ struct TankPlacement
 // Mean pressure of the fluid and wall particles within radius of the lab
 // point, weighted by the paper's kernel W(r) = re/(0.85 r + 0.15 re) - 1
 // with re = radius (kernel.hpp); dummies carry no solved pressure. 0 when
-// no particle is within the radius (a dry sensor).
+// no particle is within the radius (a dry sensor). Suction counts as 0, as
+// in the solver's pressure gradient: only p > 0 pushes on the wall.
 double samplePressure(const Particles& particles, const vec3& point, double radius);
 
 // Free-surface elevation above stillLevel on the tank's vertical line

@@ -360,21 +360,21 @@ StepReport Solver::advance(double maxStep)
 
 void Solver::updateGradientFlags()
 {
-    // Only walls under the water enter <grad q>: a surface wall (dry, above
-    // or away from the water) carries no pressure, and its Dirichlet value
-    // would act as a free surface at its height; a wall at the waterline
-    // (n < beta2 n0) has an incomplete neighbourhood and an unreliable
-    // pressure, which was found to pull surface particles together along
-    // the wall until they burst. Dummies carry no pressure.
+    // Wet walls enter <grad q>, dry ones do not: a dry wall carries no
+    // pressure, and its Dirichlet value would act as a free surface at its
+    // height. Wet walls at the waterline or under a jet on the lid count too:
+    // without them only the collision model keeps a jet out of the wall
+    // (one particle of 4400 went through the lid at resonance, l0 = 8 mm).
+    // Their incomplete neighbourhood can give them suction, which is why the
+    // gradient leaves p < 0 out. Dummies carry no pressure.
     const Particles& p = particles_;
-    const double submerged = case_.numerics.surfaceUpperThreshold*reference_.n0;
     const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
         const std::size_t i = static_cast<std::size_t>(ii);
         gradientSource_[i] = p.type[i] == ParticleType::fluid
-            || (p.type[i] == ParticleType::wall && !p.surface[i] && p.numberDensity[i] >= submerged);
+            || (p.type[i] == ParticleType::wall && !p.surface[i]);
     }
 }
 

@@ -59,6 +59,19 @@ TEST(sensorSampling, weightsAreThePapersKernel)
     EXPECT_NEAR(samplePressure(p, {0, 0, 0}, 1), (w0*100 + w1*400)/(w0 + w1), 1e-12);
 }
 
+TEST(sensorSampling, suctionReadsAsZero)
+{
+    // as in the pressure gradient, p < 0 does not act on the wall
+    Particles p;
+    p.add(ParticleType::fluid, 0, 0, 0);
+    p.p.back() = 100;
+    p.add(ParticleType::wall, 0.5, 0, 0);
+    p.p.back() = -4e4;
+    const double w0 = 1/0.15 - 1;
+    const double w1 = 1/(0.85*0.5 + 0.15) - 1;
+    EXPECT_NEAR(samplePressure(p, {0, 0, 0}, 1), w0*100/(w0 + w1), 1e-12);
+}
+
 TEST(sensorSampling, fullySupportedSensorReadsTheLinearPressure3D)
 {
     const Particles p = hydrostaticLattice(30, 3);
