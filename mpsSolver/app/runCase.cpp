@@ -358,6 +358,14 @@ void runCase
         const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wallStart;
         log.executionTime(cpuSeconds() - cpuStart, wall.count());
     }
+    const StepTimes& times = solver.times();
+    if (times.total > 0)
+    {
+        std::ostringstream note;
+        note << "Time steps: " << times.total << " s wall, of which the pressure solve "
+             << times.pressure << " s (" << 100*times.pressure/times.total << " %)";
+        log.line(note.str());
+    }
     log.end();
 }
 

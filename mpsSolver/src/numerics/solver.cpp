@@ -7,6 +7,7 @@
 #include "surfaceDetection.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -194,8 +195,19 @@ void Solver::updateSurface()
     }
 }
 
+namespace
+{
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
 StepReport Solver::advance(double maxStep)
 {
+    const auto stepStart = std::chrono::steady_clock::now();
     Particles& p = particles_;
     const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
     const double l0 = reference_.spacing;
@@ -295,8 +307,10 @@ StepReport Solver::advance(double maxStep)
     source.n0 = reference_.n0;
     source.divergence = &divergence_;
     source.numberDensity = &p.numberDensity;
+    const auto pressureStart = std::chrono::steady_clock::now();
     diagnostics_.pressure = pressure_.solve(p, neighbours_, laplacianModel_, source,
                                             dirichlet_, dynamicPressure_);
+    times_.pressure += secondsSince(pressureStart);
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
@@ -355,6 +369,7 @@ StepReport Solver::advance(double maxStep)
     report.pressureIterations = diagnostics_.pressure.iterations;
     report.pressureInitialResidual = diagnostics_.pressure.initialResidual;
     report.pressureFinalResidual = diagnostics_.pressure.finalResidual;
+    times_.total += secondsSince(stepStart);
     return report;
 }
 

@@ -90,6 +90,14 @@ struct StepDiagnostics
     PressureSolveReport pressure;
 };
 
+// Wall-clock seconds spent in advance() since construction, and the part of
+// it in the pressure solve (assembly, preconditioner and PCG).
+struct StepTimes
+{
+    double total = 0;
+    double pressure = 0;
+};
+
 // Lab-frame position and velocity at time t of the wall point built at x0.
 struct WallState
 {
@@ -133,6 +141,7 @@ public:
 
     const LatticeReference& reference() const { return reference_; }
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
+    const StepTimes& times() const { return times_; }
 
 private:
     void buildNeighbours();
@@ -165,6 +174,7 @@ private:
     std::vector<double> gradientPressure_;       // q at max(p, 0)
     std::vector<std::uint8_t> gradientSource_;
     StepDiagnostics diagnostics_;
+    StepTimes times_;
 };
 
 } // namespace mps
