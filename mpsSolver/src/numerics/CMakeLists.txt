@@ -9,6 +9,7 @@ add_library(mpsNumerics STATIC
     operators.cpp
     surfaceDetection.cpp
     collision.cpp
+    conjugateGradient.cpp
     pressurePoisson.cpp
     timeStep.cpp
     solver.cpp

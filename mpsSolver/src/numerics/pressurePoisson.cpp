@@ -3,9 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pressurePoisson.hpp"
 
+#include "conjugateGradient.hpp"
 #include "kernel.hpp"
-
-#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
 #include <cmath>
@@ -233,37 +232,12 @@ PressureSolveReport PressurePoisson::solve(const Particles& particles,
     if (report.unknowns > 0 && bNorm > 0)
     {
         report.initialResidual = (b_ - A_*x_).norm()/bNorm;
-        // cg.compute(A_) has been called
-        auto run = [&](auto& cg)
-        {
-            cg.setTolerance(settings_.tolerance);
-            cg.setMaxIterations(settings_.maxIterations);
-            Eigen::VectorXd x = cg.solveWithGuess(b_, x_);
-            report.iterations = static_cast<int>(cg.iterations());
-            report.finalResidual = cg.error();
-            report.converged = cg.info() == Eigen::Success;
-            x_ = std::move(x);
-        };
-        bool done = false;
-        if (settings_.preconditioner == PressureSolverSettings::Preconditioner::incompleteCholesky)
-        {
-            Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
-                Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>> cg;
-            cg.compute(A_);
-            // a failed factorisation falls back to the diagonal
-            if (cg.preconditioner().info() == Eigen::Success)
-            {
-                run(cg);
-                done = true;
-            }
-        }
-        if (!done)
-        {
-            Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
-                Eigen::DiagonalPreconditioner<double>> cg;
-            cg.compute(A_);
-            run(cg);
-        }
+        const ConjugateGradientReport cg = conjugateGradient(A_, b_, x_, settings_.preconditioner,
+                                                             settings_.tolerance,
+                                                             settings_.maxIterations);
+        report.iterations = cg.iterations;
+        report.finalResidual = cg.residual;
+        report.converged = cg.converged;
     }
     else
     {

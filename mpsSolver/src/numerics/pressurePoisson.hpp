@@ -37,6 +37,7 @@
 #pragma once
 
 #include "caseDescription.hpp"
+#include "conjugateGradient.hpp"
 #include "neighbourSearch.hpp"
 #include "operators.hpp"
 #include "particles.hpp"
@@ -52,7 +53,7 @@ namespace mps
 
 struct PressureSolverSettings
 {
-    enum class Preconditioner { incompleteCholesky, diagonal };
+    using Preconditioner = PressurePreconditioner;  // conjugateGradient.hpp
 
     double tolerance = 1e-8;   // relative residual |b - A p|/|b|
     int maxIterations = 2000;
@@ -106,7 +107,7 @@ public:
     }
 
 private:
-    using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+    using Matrix = PressureMatrix;
 
     void assemble(const Particles& particles, const NeighbourList& neighbours,
                   const LaplacianModel& model, const PressureSource& source,
