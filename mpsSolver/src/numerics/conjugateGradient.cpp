@@ -3,20 +3,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "conjugateGradient.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 
 namespace mps
 {
 
-bool IncompleteCholesky0::compute(const PressureMatrix& A)
+bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last, Block& b)
 {
-    const int n = static_cast<int>(A.rows());
-    start_.assign(static_cast<std::size_t>(n) + 1, 0);
-    column_.clear();
-    value_.clear();
-    diagonal_.assign(static_cast<std::size_t>(n), 0.0);
-    column_.reserve(static_cast<std::size_t>(A.nonZeros()/2 + n));
-    value_.reserve(static_cast<std::size_t>(A.nonZeros()/2 + n));
+    const int n = last - first;
+    b.first = first;
+    b.start.assign(static_cast<std::size_t>(n) + 1, 0);
+    b.column.clear();
+    b.value.clear();
+    b.diagonal.assign(static_cast<std::size_t>(n), 0.0);
 
     // row i of L scattered into a dense row while it is built: the sum over
     // the columns row i shares with row k is then one pass over row k
@@ -24,67 +26,97 @@ bool IncompleteCholesky0::compute(const PressureMatrix& A)
     for (int i = 0; i < n; ++i)
     {
         double aii = 0;
-        const int first = static_cast<int>(column_.size());
-        for (PressureMatrix::InnerIterator it(A, i); it; ++it)
+        const std::size_t rowStart = b.column.size();
+        for (PressureMatrix::InnerIterator it(A, first + i); it; ++it)
         {
-            const int k = static_cast<int>(it.col());
-            if (k > i)
+            const int k = static_cast<int>(it.col()) - first;
+            if (k < 0)
             {
-                break;
+                continue;  // a coupling to an earlier block: dropped
             }
-            if (k == i)
+            if (k >= i)
             {
-                aii = it.value();
+                aii = k == i ? it.value() : aii;
                 break;
             }
             double s = it.value();
-            for (int e = start_[static_cast<std::size_t>(k)]; e < start_[static_cast<std::size_t>(k) + 1]; ++e)
+            const std::size_t kk = static_cast<std::size_t>(k);
+            for (int e = b.start[kk]; e < b.start[kk + 1]; ++e)
             {
-                s -= value_[static_cast<std::size_t>(e)]*row[static_cast<std::size_t>(column_[static_cast<std::size_t>(e)])];
+                const std::size_t ee = static_cast<std::size_t>(e);
+                s -= b.value[ee]*row[static_cast<std::size_t>(b.column[ee])];
             }
-            const double lik = s/diagonal_[static_cast<std::size_t>(k)];
-            row[static_cast<std::size_t>(k)] = lik;
-            column_.push_back(k);
-            value_.push_back(lik);
+            const double lik = s/b.diagonal[kk];
+            row[kk] = lik;
+            b.column.push_back(k);
+            b.value.push_back(lik);
         }
         double d = aii;
-        for (std::size_t e = static_cast<std::size_t>(first); e < column_.size(); ++e)
+        for (std::size_t e = rowStart; e < b.column.size(); ++e)
         {
-            d -= value_[e]*value_[e];
-            row[static_cast<std::size_t>(column_[e])] = 0.0;
+            d -= b.value[e]*b.value[e];
+            row[static_cast<std::size_t>(b.column[e])] = 0.0;
         }
         if (!(d > 0))
         {
             return false;
         }
-        diagonal_[static_cast<std::size_t>(i)] = std::sqrt(d);
-        start_[static_cast<std::size_t>(i) + 1] = static_cast<int>(column_.size());
+        b.diagonal[static_cast<std::size_t>(i)] = std::sqrt(d);
+        b.start[static_cast<std::size_t>(i) + 1] = static_cast<int>(b.column.size());
     }
     return true;
 }
 
+bool IncompleteCholesky0::compute(const PressureMatrix& A, int blocks)
+{
+    const int n = static_cast<int>(A.rows());
+    if (blocks <= 0)
+    {
+        blocks = omp_get_max_threads();
+    }
+    blocks = std::max(1, std::min(blocks, n));
+    blocks_.assign(static_cast<std::size_t>(blocks), Block{});
+    int ok = 1;
+    #pragma omp parallel for schedule(static, 1) reduction(min:ok)
+    for (int k = 0; k < blocks; ++k)
+    {
+        const int first = static_cast<int>(static_cast<long>(n)*k/blocks);
+        const int last = static_cast<int>(static_cast<long>(n)*(k + 1)/blocks);
+        ok = std::min(ok, factorise(A, first, last, blocks_[static_cast<std::size_t>(k)]) ? 1 : 0);
+    }
+    return ok == 1;
+}
+
 void IncompleteCholesky0::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
 {
-    const int n = static_cast<int>(diagonal_.size());
-    z.resize(n);
-    // L y = r
-    for (int i = 0; i < n; ++i)
+    z.resize(r.size());
+    const int nBlocks = static_cast<int>(blocks_.size());
+    #pragma omp parallel for schedule(static, 1)
+    for (int k = 0; k < nBlocks; ++k)
     {
-        double s = r[i];
-        for (int e = start_[static_cast<std::size_t>(i)]; e < start_[static_cast<std::size_t>(i) + 1]; ++e)
+        const Block& b = blocks_[static_cast<std::size_t>(k)];
+        const int n = static_cast<int>(b.diagonal.size());
+        double* y = z.data() + b.first;
+        const double* rb = r.data() + b.first;
+        // L y = r
+        for (int i = 0; i < n; ++i)
         {
-            s -= value_[static_cast<std::size_t>(e)]*z[column_[static_cast<std::size_t>(e)]];
+            double s = rb[i];
+            for (int e = b.start[static_cast<std::size_t>(i)]; e < b.start[static_cast<std::size_t>(i) + 1]; ++e)
+            {
+                s -= b.value[static_cast<std::size_t>(e)]*y[b.column[static_cast<std::size_t>(e)]];
+            }
+            y[i] = s/b.diagonal[static_cast<std::size_t>(i)];
         }
-        z[i] = s/diagonal_[static_cast<std::size_t>(i)];
-    }
-    // L^T z = y, column by column of L^T (row by row of L, backwards)
-    for (int i = n - 1; i >= 0; --i)
-    {
-        z[i] /= diagonal_[static_cast<std::size_t>(i)];
-        const double zi = z[i];
-        for (int e = start_[static_cast<std::size_t>(i)]; e < start_[static_cast<std::size_t>(i) + 1]; ++e)
+        // L^T z = y, column by column of L^T (row by row of L, backwards)
+        for (int i = n - 1; i >= 0; --i)
         {
-            z[column_[static_cast<std::size_t>(e)]] -= value_[static_cast<std::size_t>(e)]*zi;
+            y[i] /= b.diagonal[static_cast<std::size_t>(i)];
+            const double yi = y[i];
+            for (int e = b.start[static_cast<std::size_t>(i)]; e < b.start[static_cast<std::size_t>(i) + 1]; ++e)
+            {
+                y[b.column[static_cast<std::size_t>(e)]] -= b.value[static_cast<std::size_t>(e)]*yi;
+            }
         }
     }
 }

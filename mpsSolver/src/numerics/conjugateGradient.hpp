@@ -24,21 +24,36 @@ namespace mps
 
 using PressureMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
+//
+// With several OpenMP threads the rows are cut into one contiguous block per
+// thread and the couplings between blocks are dropped (block Jacobi with an
+// IC(0) per block), so that the triangular solves run in parallel. The
+// particles are numbered along the lattice, so a block is a slab of the
+// tank and few couplings are lost. One thread: plain IC(0).
 class IncompleteCholesky0
 {
 public:
     // Factorises the symmetric A (both triangles stored, columns sorted in
-    // each row, as Eigen keeps a compressed matrix). False on a pivot <= 0.
-    bool compute(const PressureMatrix& A);
+    // each row, as Eigen keeps a compressed matrix) in the given number of
+    // row blocks (0: one per OpenMP thread). False on a pivot <= 0.
+    bool compute(const PressureMatrix& A, int blocks = 0);
 
     // z = (L L^T)^-1 r
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
 
 private:
-    // L row by row, strictly lower entries then the diagonal last
-    std::vector<int> start_, column_;
-    std::vector<double> value_;
-    std::vector<double> diagonal_;
+    // One diagonal block of L: its rows first..first + size - 1, row by
+    // row, the strictly lower entries (global column numbers)
+    struct Block
+    {
+        int first = 0;
+        std::vector<int> start, column;
+        std::vector<double> value, diagonal;
+    };
+
+    static bool factorise(const PressureMatrix& A, int first, int last, Block& b);
+
+    std::vector<Block> blocks_;
 };
 
 struct ConjugateGradientReport

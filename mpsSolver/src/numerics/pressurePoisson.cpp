@@ -59,9 +59,21 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
     {
         if (inMask(pressureCarriers, particles.type[i]) && !particles.surface[i])
         {
-            row_[i] = static_cast<std::int32_t>(particle_.size());
             particle_.push_back(static_cast<std::int32_t>(i));
         }
+    }
+    // Unknowns numbered along x: the preconditioner's row blocks (one per
+    // thread, conjugateGradient.hpp) are then slabs of the tank, walls
+    // included, and cut few couplings.
+    std::stable_sort(particle_.begin(), particle_.end(),
+                     [&](std::int32_t a, std::int32_t b)
+                     {
+                         return particles.x[static_cast<std::size_t>(a)]
+                              < particles.x[static_cast<std::size_t>(b)];
+                     });
+    for (std::size_t r = 0; r < particle_.size(); ++r)
+    {
+        row_[static_cast<std::size_t>(particle_[r])] = static_cast<std::int32_t>(r);
     }
     const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(particle_.size());
     const double r2max = model.radius*model.radius;

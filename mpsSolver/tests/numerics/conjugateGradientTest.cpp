@@ -42,11 +42,36 @@ TEST(IncompleteCholesky0, IsTheExactCholeskyOfATridiagonalMatrix)
     // a tridiagonal matrix has no fill-in: IC(0) = Cholesky, M^-1 = A^-1
     const PressureMatrix A = laplacian2D(50, 1);
     IncompleteCholesky0 ic;
-    ASSERT_TRUE(ic.compute(A));
+    ASSERT_TRUE(ic.compute(A, 1));
     Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(50, -1.0, 2.0);
     Eigen::VectorXd z;
     ic.apply(r, z);
     EXPECT_LT((A*z - r).norm(), 1e-12*r.norm());
+}
+
+TEST(IncompleteCholesky0, InTwoBlocksDropsOnlyTheCouplingBetweenThem)
+{
+    // two blocks of 25 rows: M = A without the (24, 25) couplings, so
+    // A z - r is zero except in the two rows next to the cut
+    const PressureMatrix A = laplacian2D(50, 1);
+    IncompleteCholesky0 ic;
+    ASSERT_TRUE(ic.compute(A, 2));
+    const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(50, -1.0, 2.0);
+    Eigen::VectorXd z;
+    ic.apply(r, z);
+    const Eigen::VectorXd defect = A*z - r;
+    for (Eigen::Index i = 0; i < 50; ++i)
+    {
+        if (i == 24 || i == 25)
+        {
+            EXPECT_GT(std::abs(defect[i]), 1e-3) << i;
+        }
+        else
+        {
+            EXPECT_LT(std::abs(defect[i]), 1e-12) << i;
+        }
+    }
+    EXPECT_NEAR(defect[24], -z[25], 1e-12);  // the dropped -1 times z_25
 }
 
 TEST(IncompleteCholesky0, RefusesAMatrixThatIsNotPositiveDefinite)
