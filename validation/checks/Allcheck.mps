@@ -62,7 +62,10 @@ $checks motion "$pitch" --sample 400 --tol 1e-12
     cd split1.0.mps || exit 1
     foamDictionary -entry endTime -set 0.4 system/controlDict > /dev/null
     foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
-    mps > log.sloshingMPS.restart 2>&1
+    # on the thread count of the tutorial's runs (one per process): the
+    # pressure solve's preconditioner has one block per thread, so runs on
+    # different thread counts differ at the solver tolerance
+    OMP_NUM_THREADS=1 mps > log.sloshingMPS.restart 2>&1
 )
 $checks restart whole1.0.mps split1.0.mps --tol 1e-9
 

@@ -71,20 +71,30 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     skin_ = std::clamp(2.5*timeStepControl_.maxCo, 0.2, 1.0)*l0;
     buildNeighbours();
     updateSurface();
-    // q = p - h.r, the field of the pressure solve, from a restart's p
     const std::size_t n = particles_.size();
-    const vec3& g = case_.gravity;
-    const double rho = case_.water.rho;
     dynamicPressure_.assign(n, 0.0);
     dirichlet_.assign(n, 0.0);
     gradientSource_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
+    warmStartFromPressure();
+}
+
+void Solver::warmStartFromPressure()
+{
+    // q = p - h.r at the positions of the start of the step, the pressure
+    // solve's first guess. Every step takes it from p as a restart does
+    // (not from the last solve, whose h.r was taken at the predicted
+    // positions), so a resumed run repeats the uninterrupted one to the bit.
+    const vec3& g = case_.gravity;
+    const double rho = case_.water.rho;
+    const Particles& p = particles_;
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
-        if (inMask(pressureCarriers, particles_.type[i]))
-        {
-            dynamicPressure_[i] = particles_.p[i]
-                - rho*(g[0]*particles_.x[i] + g[1]*particles_.y[i] + g[2]*particles_.z[i]);
-        }
+        const std::size_t i = static_cast<std::size_t>(ii);
+        dynamicPressure_[i] = inMask(pressureCarriers, p.type[i])
+            ? p.p[i] - rho*(g[0]*p.x[i] + g[1]*p.y[i] + g[2]*p.z[i])
+            : 0.0;
     }
 }
 
@@ -235,6 +245,7 @@ StepReport Solver::advance(double maxStep)
         }
     }
     const double dt = chooseDeltaT(timeStepControl_, std::sqrt(u2Max), deltaT_, maxStep);
+    warmStartFromPressure();
 
     StepReport report{};
     report.deltaT = dt;

@@ -149,6 +149,7 @@ private:
     void moveWalls(double t);
     void updateSurface();
     void updateGradientFlags();
+    void warmStartFromPressure();
 
     CaseDescription case_;
     Particles particles_;
