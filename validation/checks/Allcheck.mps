@@ -83,9 +83,12 @@ cp -r base "$slow"
     foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
     mps > log.sloshingMPS 2>&1
 )
-# known: P1 reads 12.9 Pa, 19 % above rho A w^2 L/2 = 10.8 Pa
+# P1 reads 11.6 Pa against rho A w^2 L/2 = 10.8 Pa; the figure moves by
+# about 10 points with changes at the pressure solver's tolerance (it read
+# 12.9 Pa with Eigen's preconditioner), the signal being 1 % of the
+# hydrostatic pressure there
 $checks quasistatic "$slow" --sensor P1 --amplitude 0.02 --omega 1.1625 \
-    --omega1 5.8125 --length 0.8 --tol 0.15 --known
+    --omega1 5.8125 --length 0.8 --tol 0.15
 
 # --- first natural period: released from the linear first mode, 3.5 s
 ./Allrun -solver mps -test -tilt 0.01 -prefix tilt -endTime 3.5 > log.tilt 2>&1
