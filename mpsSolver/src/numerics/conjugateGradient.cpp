@@ -22,7 +22,8 @@ bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last
 
     // row i of L scattered into a dense row while it is built: the sum over
     // the columns row i shares with row k is then one pass over row k
-    std::vector<double> row(static_cast<std::size_t>(n), 0.0);
+    std::vector<double>& row = b.row;
+    row.assign(static_cast<std::size_t>(n), 0.0);
     for (int i = 0; i < n; ++i)
     {
         double aii = 0;
@@ -75,7 +76,7 @@ bool IncompleteCholesky0::compute(const PressureMatrix& A, int blocks)
         blocks = omp_get_max_threads();
     }
     blocks = std::max(1, std::min(blocks, n));
-    blocks_.assign(static_cast<std::size_t>(blocks), Block{});
+    blocks_.resize(static_cast<std::size_t>(blocks));  // keeps the storage of the last solve
     int ok = 1;
     #pragma omp parallel for schedule(static, 1) reduction(min:ok)
     for (int k = 0; k < blocks; ++k)
@@ -123,7 +124,8 @@ void IncompleteCholesky0::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) co
 
 ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::VectorXd& b,
                                           Eigen::VectorXd& x, PressurePreconditioner preconditioner,
-                                          double tolerance, int maxIterations)
+                                          double tolerance, int maxIterations,
+                                          IncompleteCholesky0& ic)
 {
     ConjugateGradientReport report;
     const double bNorm = b.norm();
@@ -133,7 +135,6 @@ ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::
         report.converged = true;
         return report;
     }
-    IncompleteCholesky0 ic;
     const bool useIc = preconditioner == PressurePreconditioner::incompleteCholesky && ic.compute(A);
     const Eigen::VectorXd inverseDiagonal = useIc ? Eigen::VectorXd() : Eigen::VectorXd(A.diagonal().cwiseInverse());
     auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z)

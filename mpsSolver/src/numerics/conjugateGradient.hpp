@@ -49,6 +49,7 @@ private:
         int first = 0;
         std::vector<int> start, column;
         std::vector<double> value, diagonal;
+        std::vector<double> row;  // workspace: the row being factorised
     };
 
     static bool factorise(const PressureMatrix& A, int first, int last, Block& b);
@@ -67,9 +68,11 @@ enum class PressurePreconditioner { incompleteCholesky, diagonal };
 
 // Solves A x = b from the guess in x, to |b - A x| <= tolerance |b| or
 // maxIterations. incompleteCholesky falls back to diagonal when IC(0) does
-// not exist.
+// not exist. ic is the factorisation's storage, kept by the caller from one
+// solve to the next so that a time step allocates nothing new.
 ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::VectorXd& b,
                                           Eigen::VectorXd& x, PressurePreconditioner preconditioner,
-                                          double tolerance, int maxIterations);
+                                          double tolerance, int maxIterations,
+                                          IncompleteCholesky0& ic);
 
 } // namespace mps

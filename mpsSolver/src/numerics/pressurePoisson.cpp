@@ -246,7 +246,8 @@ PressureSolveReport PressurePoisson::solve(const Particles& particles,
         report.initialResidual = (b_ - A_*x_).norm()/bNorm;
         const ConjugateGradientReport cg = conjugateGradient(A_, b_, x_, settings_.preconditioner,
                                                              settings_.tolerance,
-                                                             settings_.maxIterations);
+                                                             settings_.maxIterations,
+                                                             incompleteCholesky_);
         report.iterations = cg.iterations;
         report.finalResidual = cg.residual;
         report.converged = cg.converged;

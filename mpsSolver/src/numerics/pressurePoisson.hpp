@@ -121,6 +121,7 @@ private:
     std::vector<std::uint8_t> closed_;    // particle -> in a closed cluster
     Matrix A_;
     Eigen::VectorXd b_, x_;
+    IncompleteCholesky0 incompleteCholesky_;
 };
 
 } // namespace mps

@@ -93,12 +93,13 @@ TEST(ConjugateGradient, MatchesADirectSolveAndIcNeedsFewerIterations)
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(columnMajor);
     const Eigen::VectorXd exact = direct.solve(b);
 
+    IncompleteCholesky0 workspace;
     Eigen::VectorXd xIc = Eigen::VectorXd::Zero(b.size());
     Eigen::VectorXd xDiag = Eigen::VectorXd::Zero(b.size());
     const ConjugateGradientReport ic = conjugateGradient(
-        A, b, xIc, PressurePreconditioner::incompleteCholesky, 1e-10, 1000);
+        A, b, xIc, PressurePreconditioner::incompleteCholesky, 1e-10, 1000, workspace);
     const ConjugateGradientReport diag = conjugateGradient(
-        A, b, xDiag, PressurePreconditioner::diagonal, 1e-10, 1000);
+        A, b, xDiag, PressurePreconditioner::diagonal, 1e-10, 1000, workspace);
     ASSERT_TRUE(ic.converged);
     ASSERT_TRUE(diag.converged);
     EXPECT_LT((A*xIc - b).norm(), 1e-10*b.norm()*1.0001);
@@ -113,14 +114,15 @@ TEST(ConjugateGradient, StartsFromTheGuessAndStopsAtOnceOnTheSolution)
     const PressureMatrix A = laplacian2D(10, 10);
     const Eigen::VectorXd exact = Eigen::VectorXd::Constant(100, 2.0);
     const Eigen::VectorXd b = A*exact;
+    IncompleteCholesky0 workspace;
     Eigen::VectorXd x = exact;
     const ConjugateGradientReport r = conjugateGradient(
-        A, b, x, PressurePreconditioner::incompleteCholesky, 1e-8, 100);
+        A, b, x, PressurePreconditioner::incompleteCholesky, 1e-8, 100, workspace);
     EXPECT_EQ(r.iterations, 0);
     EXPECT_TRUE(r.converged);
     Eigen::VectorXd zero = Eigen::VectorXd::Zero(100);
     const ConjugateGradientReport none = conjugateGradient(
-        A, b, zero, PressurePreconditioner::incompleteCholesky, 1e-8, 3);
+        A, b, zero, PressurePreconditioner::incompleteCholesky, 1e-8, 3, workspace);
     EXPECT_FALSE(none.converged);
     EXPECT_EQ(none.iterations, 3);
 }
