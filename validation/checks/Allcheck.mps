@@ -39,6 +39,31 @@ $checks rest rest1.0.mps --fill 0.35 --box 0.8 0.5 --tail 1 --tol 0.03 \
     --bottom P0 --noise 0.03 --known P1
 $checks snapshot rest1.0.mps
 
+# --- at rest in 3D: a 0.2 m cube filled to 0.15 m, l0 = 10 mm (6,000 fluid
+# particles, 15 deep), 2 s, the default 3D Laplacian radius (2.1 l0); about
+# a minute on one thread. P2, 5 particles below the surface, reads 4.4 % low,
+# the same half-spacing deficit as P1 in 2D
+cube="$run/rest3d.mps"
+cp -r base "$cube"
+(
+    cd "$cube" || exit 1
+    rm -f constant/dynamicMeshDict
+    for entry in "length 0.2" "breadth 0.2" "height 0.25" "fillDepth 0.15" \
+        "dimension 3" "particleSpacing 0.01"
+    do
+        foamDictionary -entry "${entry% *}" -set "${entry#* }" system/tankDict > /dev/null
+    done
+    foamDictionary -entry endTime -set 2 system/controlDict > /dev/null
+    foamDictionary -entry functions/tankProbes/sensors -set \
+        "{ P0 { location (0.1 0.1 0); } P1 { location (0 0.1 0.05); } P2 { location (0 0.1 0.1); } }" \
+        system/controlDict > /dev/null
+    foamDictionary -entry functions/tankWaveGauges/gauges -set \
+        "{ centre { location (0.1 0.1); } }" system/controlDict > /dev/null
+    mps > log.sloshingMPS 2>&1
+)
+$checks rest "$cube" --fill 0.15 --box 0.2 0.25 --tail 1 --tol 0.03 \
+    --bottom P0 --noise 0.03 --known P2 --what "at rest (3D)"
+
 # --- walls in pitch: 4 deg at 0.8 Hz about the tank centre, 0.3 s
 pitch="$run/pitch.mps"
 cp -r base "$pitch"

@@ -97,7 +97,7 @@ def check_rest(a):
         theory = rho_g * depth
         err = abs(mean - theory) / theory
         report(err < a.tol,
-               f"at rest: {name} (depth {depth:.3f} m) mean pressure over the last"
+               f"{a.what}: {name} (depth {depth:.3f} m) mean pressure over the last"
                f" {a.tail:g} s vs rho g h = {theory:.1f} Pa",
                f"{mean:.1f} Pa, error {100 * err:.2f} % < {100 * a.tol:.0f} %",
                known=name in (a.known or []))
@@ -108,27 +108,27 @@ def check_rest(a):
         sd = float(np.std(p))
         limit = a.noise * rho_g * depth
         report(sd < limit,
-               f"at rest: step-to-step standard deviation of the bottom sensor"
+               f"{a.what}: step-to-step standard deviation of the bottom sensor"
                f" {a.bottom} over the last {a.tail:g} s ({window.sum()} steps)",
                f"{sd:.1f} Pa = {100 * sd / (rho_g * depth):.2f} % of rho g d,"
                f" < {100 * a.noise:.0f} % = {limit:.1f} Pa")
 
     snaps = snapshots(a.case)
     if len(snaps) < 2:
-        report(False, "at rest: particle count constant", f"{len(snaps)} snapshots")
+        report(False, f"{a.what}: particle count constant", f"{len(snaps)} snapshots")
         return
     first, last = read_snapshot(snaps[0][1]), read_snapshot(snaps[-1][1])
     n0, n1 = len(first["type"]), len(last["type"])
     nf0 = int((first["type"] == FLUID).sum())
     nf1 = int((last["type"] == FLUID).sum())
     report(n0 == n1 and nf0 == nf1,
-           f"at rest: particle count at t = {snaps[-1][0]:g} s equals that at"
+           f"{a.what}: particle count at t = {snaps[-1][0]:g} s equals that at"
            f" t = {snaps[0][0]:g} s",
            f"{n1} vs {n0} particles, {nf1} vs {nf0} fluid")
     x = last["position"]
     out, fluid, finite = fluid_outside(x, last["type"], a.box)
     report(finite and out == 0,
-           f"at rest: no fluid particle outside the tank box 0 <= x <= {a.box[0]:g},"
+           f"{a.what}: no fluid particle outside the tank box 0 <= x <= {a.box[0]:g},"
            f" 0 <= z <= {a.box[1]:g} at t = {snaps[-1][0]:g} s",
            f"{out} outside of {fluid}, positions finite: {finite}")
 
@@ -378,6 +378,7 @@ def main():
     r.add_argument("--noise", type=float, default=0.03)
     r.add_argument("--known", nargs="*", metavar="SENSOR",
                    help="sensors known to miss the tolerance (reported as SKIP)")
+    r.add_argument("--what", default="at rest", help="label of the reported lines")
     r.set_defaults(func=check_rest)
 
     s = sub.add_parser("snapshot")

@@ -66,7 +66,7 @@ struct Control
 struct MpsNumerics
 {
     double numberDensityRadius = 2.1;  // re for number density and gradient
-    double laplacianRadius = 4.0;      // re for the Laplacian (PPE, viscosity)
+    double laplacianRadius = 4.0;      // re for the Laplacian (PPE, viscosity); see below
     double sourceBlending = 0.01;      // gamma of the mixed PPE source, eq. (8)
     double surfaceThreshold = 0.80;    // n < beta1 n0: surface
     double surfaceUpperThreshold = 0.97;  // n > beta2 n0: interior
@@ -88,6 +88,18 @@ struct MpsNumerics
     int pressureMaxIter = 2000;
     std::string pressurePreconditioner = "incompleteCholesky";  // or diagonal
 };
+
+// The numerics a case gets where its mpsDict is silent. Only the Laplacian's
+// radius depends on the dimension: 4 l0 in 2D (44 lattice neighbours, the
+// usual MPS choice), 2.1 l0 in 3D (32 neighbours). In 3D, 4 l0 would mean
+// about 260 neighbours per particle: eight times the PPE matrix, its memory
+// and its matrix-vector products, and one more dummy layer on every wall.
+inline MpsNumerics defaultNumerics(int dimension)
+{
+    MpsNumerics n;
+    n.laplacianRadius = dimension == 3 ? 2.1 : 4.0;
+    return n;
+}
 
 // A tankProbes entry of controlDict's functions
 struct ProbeSet

@@ -318,9 +318,9 @@ Control readControl(const Dictionary& d)
     return c;
 }
 
-MpsNumerics readNumerics(const Dictionary& d)
+// mpsDict's keywords over the given defaults
+MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
 {
-    MpsNumerics n;
     checkKnownKeys
     (
         d,
@@ -408,9 +408,10 @@ CaseDescription readCase(const std::string& caseDir, CaseNotes* notes)
     c.gauges = std::move(functions.gauges);
 
     const std::string mpsDictPath = casePath(caseDir, "system/mpsDict");
+    c.numerics = defaultNumerics(c.tank.dimension);
     if (std::filesystem::exists(mpsDictPath))
     {
-        c.numerics = readNumerics(Dictionary::read(mpsDictPath));
+        c.numerics = readNumerics(Dictionary::read(mpsDictPath), c.numerics);
     }
     else if (notes)
     {

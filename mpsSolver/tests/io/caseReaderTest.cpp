@@ -87,7 +87,7 @@ TEST(caseReader, optionalFilesAndDefaults)
     fixture.edit("system/controlDict", "startFrom       startTime;\nstartTime       0;\n", "");
     CaseNotes notes;
     const CaseDescription c = readCase(fixture.write(), &notes);
-    const MpsNumerics defaults;
+    const MpsNumerics defaults = defaultNumerics(3);
     EXPECT_EQ(c.numerics.laplacianRadius, defaults.laplacianRadius);
     EXPECT_EQ(c.numerics.pressurePreconditioner, defaults.pressurePreconditioner);
     EXPECT_EQ(c.motionFunction, "");
@@ -100,6 +100,22 @@ TEST(caseReader, optionalFilesAndDefaults)
     EXPECT_EQ(c.control.startTime, 0);
     ASSERT_EQ(notes.messages.size(), 1u);
     EXPECT_NE(notes.messages[0].find("system/mpsDict not found"), std::string::npos);
+}
+
+TEST(caseReader, laplacianRadiusDefaultFollowsTheDimension)
+{
+    // 4 l0 in 2D, 2.1 l0 in 3D where mpsDict is silent; mpsDict's value wins
+    for (const int D : {2, 3})
+    {
+        CaseFixture fixture;
+        fixture.files["system/mpsDict"] = "";
+        fixture.edit("system/tankDict", "dimension       3;", "dimension " + std::to_string(D) + ";");
+        const CaseDescription c = readCase(fixture.write());
+        EXPECT_EQ(c.numerics.laplacianRadius, D == 3 ? 2.1 : 4.0) << D << "D";
+        EXPECT_EQ(c.numerics.numberDensityRadius, 2.1) << D << "D";
+    }
+    CaseFixture fixture;  // its mpsDict sets laplacianRadius 3.1 in a 3D tank
+    EXPECT_EQ(readCase(fixture.write()).numerics.laplacianRadius, 3.1);
 }
 
 TEST(caseReader, flatPressureKeywordsAndStaticMesh)
