@@ -34,10 +34,33 @@ foamDictionary -entry functions/tankProbes/sensors/P0 \
 
 # --- at rest, 2 s: hydrostatics, noise, particle conservation, snapshots
 ./Allrun -solver mps -test -rest -prefix rest -endTime 2 > log.rest 2>&1
-# P1, 10 particles below the surface, reads 4.8 % low: known, see README
+# P1, 10 particles below the surface, reads 4.8 % low: known (the surface
+# particles' p = 0 lies half a spacing below the water surface; see README)
 $checks rest rest1.0.mps --fill 0.35 --box 0.8 0.5 --tail 1 --tol 0.03 \
     --bottom P0 --noise 0.03 --known P1
 $checks snapshot rest1.0.mps
+
+# --- at rest with mpsDict's surfacePressure halfCell: a surface particle
+# carries the weight of the half cell between its centre and the free
+# surface, which the default p = 0 leaves out (P1 above); every sensor
+# within 3 %
+half="$run/restHalfCell.mps"
+rm -rf "$half"
+cp -r rest1.0.mps "$half"
+rm -rf "$half/mps" "$half/postProcessing" "$half"/log.*
+cat > "$half/system/mpsDict" <<'EOF'
+FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      mpsDict;
+}
+surfacePressure halfCell;
+EOF
+(cd "$half" && mps > log.sloshingMPS 2>&1)
+$checks rest "$half" --fill 0.35 --box 0.8 0.5 --tail 1 --tol 0.03 \
+    --bottom P0 --noise 0.03 --what "at rest (surfacePressure halfCell)"
 
 # --- at rest in 3D: a 0.2 m cube filled to 0.15 m, l0 = 10 mm (6,000 fluid
 # particles, 15 deep), 2 s, the default 3D Laplacian radius (2.1 l0); about

@@ -71,6 +71,12 @@ struct MpsNumerics
     double surfaceThreshold = 0.80;    // n < beta1 n0: surface
     double surfaceUpperThreshold = 0.97;  // n > beta2 n0: interior
     double surfaceVectorRatio = 0.9;   // |F| > ratio |F|0: surface, eq. (10)
+    // Dirichlet value of a fluid surface particle: zero, the paper's p = 0
+    // at its centre, or halfCell, the pressure of the half cell of water
+    // between the centre and the free surface (surfaceDetection.hpp), which
+    // makes the hydrostatics exact but moves the period of the first mode
+    // by +1.3 % and the fragile slow-sway figure by 30 points
+    std::string surfacePressure = "zero";
     // Particle Courant number |u|max dt/l0; the step follows the smaller of
     // this and controlDict's maxCo (the VOF solver's). Above about 0.3 the
     // dam break and resonant sloshing blow up: a pair closes within a step

@@ -329,7 +329,7 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
             "surfaceThreshold", "surfaceUpperThreshold", "surfaceVectorRatio",
             "collisionDistance", "collisionRestitution", "dummyLayers",
             "sensorRadius", "pressureTolerance", "pressureMaxIter",
-            "pressurePreconditioner", "pressureSolver", "maxCo"
+            "pressurePreconditioner", "pressureSolver", "maxCo", "surfacePressure"
         }
     );
     n.numberDensityRadius = above(d, "numberDensityRadius", n.numberDensityRadius, 1);
@@ -345,6 +345,7 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
         badValue(d, "surfaceThreshold", "must not exceed surfaceUpperThreshold = " + text(n.surfaceUpperThreshold));
     }
     n.surfaceVectorRatio = above(d, "surfaceVectorRatio", n.surfaceVectorRatio, 0);
+    n.surfacePressure = oneOf(d, "surfacePressure", n.surfacePressure, {"halfCell", "zero"});
     n.maxCo = ranged(d, "maxCo", n.maxCo, 0, 1, true);
     n.collisionDistance = ranged(d, "collisionDistance", n.collisionDistance, 0, 1, true);
     n.collisionRestitution = ranged(d, "collisionRestitution", n.collisionRestitution, 0, 1, false);

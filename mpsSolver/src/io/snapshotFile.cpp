@@ -249,6 +249,7 @@ const std::vector<SnapshotDataset>& snapshotDatasets()
     {
         {"position", 3, false},
         {"velocity", 3, false},
+        {"acceleration", 3, false},
         {"initialPosition", 3, false},
         {"pressure", 1, false},
         {"numberDensity", 1, false},
@@ -290,6 +291,7 @@ void writeSnapshot
         {
             const std::vector<double> position = interleave(particles.x, particles.y, particles.z);
             const std::vector<double> velocity = interleave(particles.u, particles.v, particles.w);
+            const std::vector<double> acceleration = interleave(particles.ax, particles.ay, particles.az);
             const std::vector<double> initial = interleave(particles.x0, particles.y0, particles.z0);
             std::vector<std::uint8_t> type(n);
             for (std::size_t i = 0; i < n; ++i)
@@ -298,6 +300,7 @@ void writeSnapshot
             }
             writeDataset(f, temporary, "position", n, 3, H5T_NATIVE_DOUBLE, position.data());
             writeDataset(f, temporary, "velocity", n, 3, H5T_NATIVE_DOUBLE, velocity.data());
+            writeDataset(f, temporary, "acceleration", n, 3, H5T_NATIVE_DOUBLE, acceleration.data());
             writeDataset(f, temporary, "initialPosition", n, 3, H5T_NATIVE_DOUBLE, initial.data());
             writeDataset(f, temporary, "pressure", n, 1, H5T_NATIVE_DOUBLE, particles.p.data());
             writeDataset
@@ -344,6 +347,12 @@ Snapshot readSnapshot(const std::string& path)
     split(buffer, p.x, p.y, p.z);
     readDataset(f, path, "velocity", n, 3, H5T_NATIVE_DOUBLE, buffer.data());
     split(buffer, p.u, p.v, p.w);
+    // snapshots written before the field existed resume with a = 0
+    if (H5Lexists(f, "acceleration", H5P_DEFAULT) > 0)
+    {
+        readDataset(f, path, "acceleration", n, 3, H5T_NATIVE_DOUBLE, buffer.data());
+        split(buffer, p.ax, p.ay, p.az);
+    }
     readDataset(f, path, "initialPosition", n, 3, H5T_NATIVE_DOUBLE, buffer.data());
     split(buffer, p.x0, p.y0, p.z0);
     readDataset(f, path, "pressure", n, 1, H5T_NATIVE_DOUBLE, p.p.data());

@@ -3,6 +3,7 @@
 // One file per write time holds the whole particle state, so that a run can
 // resume from it:
 //   /position, /velocity, /initialPosition   N x 3 double
+//   /acceleration                            N x 3 double (optional on reading: 0)
 //   /pressure, /numberDensity                N double
 //   /type, /surface                          N uint8 (type: 0 fluid, 1 wall, 2 dummy)
 //   attributes of /: time, deltaT (double), step (int64)

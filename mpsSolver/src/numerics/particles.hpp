@@ -23,10 +23,13 @@ struct Particles
     // position and velocity (lab frame)
     std::vector<double> x, y, z;
     std::vector<double> u, v, w;
+    // fluid: the acceleration over the last step, (u^(n+1) - u^n)/dt, whose
+    // apparent gravity a - g sets a surface particle's pressure
+    std::vector<double> ax, ay, az;
     std::vector<double> p;               // pressure, gauge (0 at the free surface)
     std::vector<double> numberDensity;   // n_i, eq. (4)
     std::vector<ParticleType> type;
-    std::vector<std::uint8_t> surface;   // 1: free-surface particle (Dirichlet p = 0)
+    std::vector<std::uint8_t> surface;   // 1: free-surface particle (Dirichlet)
     // position as built (tank frame): walls and dummies move as the motion
     // law's transformation of it, and sensors are attached in this frame
     std::vector<double> x0, y0, z0;
@@ -35,7 +38,7 @@ struct Particles
 
     void resize(std::size_t n)
     {
-        for (auto* f : {&x, &y, &z, &u, &v, &w, &p, &numberDensity, &x0, &y0, &z0})
+        for (auto* f : {&x, &y, &z, &u, &v, &w, &ax, &ay, &az, &p, &numberDensity, &x0, &y0, &z0})
         {
             f->resize(n, 0.0);
         }

@@ -66,6 +66,10 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     {
         throw std::invalid_argument("mpsDict: surfaceThreshold exceeds surfaceUpperThreshold");
     }
+    if (num.surfacePressure != "halfCell" && num.surfacePressure != "zero")
+    {
+        throw std::invalid_argument("mpsDict: surfacePressure must be halfCell or zero");
+    }
     // Twice the skin bounds the relative motion of a pair within a step.
     const double l0 = reference_.spacing;
     skin_ = std::clamp(2.5*timeStepControl_.maxCo, 0.2, 1.0)*l0;
@@ -75,6 +79,9 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     dynamicPressure_.assign(n, 0.0);
     dirichlet_.assign(n, 0.0);
     gradientSource_.assign(n, 0);
+    uStart_.x.assign(n, 0.0);
+    uStart_.y.assign(n, 0.0);
+    uStart_.z.assign(n, 0.0);
     warmStartFromPressure();
 }
 
@@ -236,6 +243,9 @@ StepReport Solver::advance(double maxStep)
         const std::size_t i = static_cast<std::size_t>(ii);
         const double u2 = p.u[i]*p.u[i] + p.v[i]*p.v[i] + p.w[i]*p.w[i];
         u2Max = std::max(u2Max, u2);
+        uStart_.x[i] = p.u[i];
+        uStart_.y[i] = p.v[i];
+        uStart_.z[i] = p.w[i];
         if (p.type[i] == ParticleType::fluid)
         {
             const double speed = std::sqrt(u2);
@@ -303,13 +313,21 @@ StepReport Solver::advance(double maxStep)
     }
     diagnostics_.surfaceParticles = surfaceCount;
 
-    // 6. pressure, as p = q + h.r: eq. (8) for q, Dirichlet q = -h.r (p = 0)
+    // 6. pressure, as p = q + h.r: eq. (8) for q, Dirichlet q = p_s - h.r,
+    // p_s the surface pressure of a fluid surface particle (0 for the paper's
+    // surfacePressure zero, and for dry walls)
     velocityDivergence(p, neighbours_, gradientModel_, pressureCarriers, allTypes, divergence_);
+    const bool halfCell = case_.numerics.surfacePressure == "halfCell";
+    auto hydrostatic = [&](std::size_t i) { return h[0]*p.x[i] + h[1]*p.y[i] + h[2]*p.z[i]; };
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
         const std::size_t i = static_cast<std::size_t>(ii);
-        dirichlet_[i] = -(h[0]*p.x[i] + h[1]*p.y[i] + h[2]*p.z[i]);
+        const bool fluidSurface = p.surface[i] && p.type[i] == ParticleType::fluid;
+        const double pSurface = halfCell && fluidSurface
+            ? surfacePressure(p, neighbours_, gradientModel_, i, rho, l0, g)
+            : 0.0;
+        dirichlet_[i] = pSurface - hydrostatic(i);
     }
     PressureSource source;
     source.rho = rho;
@@ -326,8 +344,8 @@ StepReport Solver::advance(double maxStep)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
         const std::size_t i = static_cast<std::size_t>(ii);
-        const bool solved = inMask(pressureCarriers, p.type[i]) && !p.surface[i];
-        p.p[i] = solved ? dynamicPressure_[i] - dirichlet_[i] : 0.0;
+        // surface particles and dry walls hold q = their Dirichlet value
+        p.p[i] = inMask(pressureCarriers, p.type[i]) ? dynamicPressure_[i] + hydrostatic(i) : 0.0;
     }
 
     // 7. correction with grad p = s h + grad q
@@ -345,7 +363,7 @@ StepReport Solver::advance(double maxStep)
     {
         const std::size_t i = static_cast<std::size_t>(ii);
         const bool suction = p.p[i] < 0 && !pressure_.closed(i);
-        gradientPressure_[i] = suction ? dirichlet_[i] : dynamicPressure_[i];
+        gradientPressure_[i] = suction ? -hydrostatic(i) : dynamicPressure_[i];
     }
     pressureGradient(p, neighbours_, gradientModel_, gradientPressure_, fluidOnly,
                      gradientSource_, &p.surface, work_);
@@ -369,6 +387,9 @@ StepReport Solver::advance(double maxStep)
         p.x[i] += dt*du;
         p.y[i] += dt*dv;
         p.z[i] += dt*dw;
+        p.ax[i] = (p.u[i] - uStart_.x[i])/dt;
+        p.ay[i] = (p.v[i] - uStart_.y[i])/dt;
+        p.az[i] = (p.w[i] - uStart_.z[i])/dt;
     }
 
     time_ += dt;

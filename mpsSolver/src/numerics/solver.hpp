@@ -173,6 +173,7 @@ private:
     std::vector<double> dynamicPressure_;        // q = p - rho g.r
     std::vector<double> dirichlet_;              // q at p = 0
     std::vector<double> gradientPressure_;       // q at max(p, 0)
+    VectorField uStart_;                         // u^n, for the step's acceleration
     std::vector<std::uint8_t> gradientSource_;
     StepDiagnostics diagnostics_;
     StepTimes times_;

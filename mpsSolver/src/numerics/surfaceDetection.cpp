@@ -5,6 +5,7 @@
 
 #include "operators.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -43,6 +44,21 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
         }
         surface[i] = isSurface ? 1 : 0;
     }
+}
+
+double surfacePressure(const Particles& particles, const NeighbourList& neighbours,
+                       const GradientModel& model, std::size_t i, double rho,
+                       double spacing, const vec3& gravity)
+{
+    const auto F = surfaceVector(particles, neighbours, model, i);
+    const double length = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]);
+    if (!(length > 1e-12))
+    {
+        return 0;  // alone: no side is the surface
+    }
+    const double apparent = (particles.ax[i] - gravity[0])*F[0]
+        + (particles.ay[i] - gravity[1])*F[1] + (particles.az[i] - gravity[2])*F[2];
+    return std::max(0.0, 0.5*rho*spacing*apparent/length);
 }
 
 } // namespace mps

@@ -6,6 +6,7 @@
 #include "caseDescription.hpp"
 #include "latticeReference.hpp"
 #include "neighbourSearch.hpp"
+#include "operators.hpp"
 #include "particles.hpp"
 
 #include <vector>
@@ -39,5 +40,18 @@ struct SurfaceCriteria
 void detectSurface(const Particles& particles, const NeighbourList& neighbours,
                    const LatticeReference& ref, const SurfaceCriteria& criteria,
                    const std::vector<double>& n, std::vector<std::uint8_t>& surface);
+
+// The pressure at the centre of fluid surface particle i, its Dirichlet
+// value. A lattice particle stands for a cell of side l0 whose outer face is
+// the free surface, so its centre lies l0/2 inside the water: p = 0 there
+// puts the surface l0/2 too low and leaves every pressure below it
+// rho |g| l0/2 short. The half cell weighs rho (a - g).n l0/2 along the
+// outward normal n = F/|F| of eq. (9), a being the particle's acceleration:
+// rho |g| l0/2 under a level surface at rest, rho (a - g).n l0/2 in a tank
+// that accelerates the water, 0 in a falling jet (a = g), on a vertical face
+// and under an overhang (clipped at 0: the surface carries no suction).
+double surfacePressure(const Particles& particles, const NeighbourList& neighbours,
+                       const GradientModel& model, std::size_t i, double rho,
+                       double spacing, const vec3& gravity);
 
 } // namespace mps

@@ -92,5 +92,48 @@ TEST(SurfaceDetection, DummiesAreNeverSurfaceWallsAre)
     }
 }
 
+// surfacePressure on the faces of a block: the half cell above a level
+// surface at rest weighs rho |g| l0/2 (normal exactly vertical on the
+// lattice, by symmetry); nothing on a vertical face, under the block, or
+// when the water falls freely (a = g); rho (a - g).n l0/2 under acceleration.
+TEST(SurfacePressure, TheHalfCellBetweenTheCentreAndTheSurface)
+{
+    const double l0 = 0.01, rho = 1000.0;
+    const vec3 g{0, 0, -9.81};
+    for (int D : {2, 3})
+    {
+        const int n = D == 2 ? 12 : 8;
+        Particles p = test::latticeBlock(D, l0, n, n, n);
+        const LatticeReference ref = latticeReference(D, l0, 2.1, D == 3 ? 2.1 : 4.0);
+        const GradientModel model = GradientModel::from(ref);
+        const auto nb = test::neighbourhood(p, ref.numberDensityRadius);
+        const int mid = n/2, jMid = D == 3 ? n/2 : 0;
+        const std::size_t top = test::blockIndex(D, n, n, mid, jMid, n - 1);
+        const std::size_t side = test::blockIndex(D, n, n, 0, jMid, mid);
+        const std::size_t bottom = test::blockIndex(D, n, n, mid, jMid, 0);
+
+        EXPECT_NEAR(surfacePressure(p, nb.list, model, top, rho, l0, g), 0.5*rho*9.81*l0, 1e-9)
+            << D << "D level surface at rest";
+        EXPECT_NEAR(surfacePressure(p, nb.list, model, side, rho, l0, g), 0.0, 1e-9)
+            << D << "D vertical face";
+        EXPECT_EQ(surfacePressure(p, nb.list, model, bottom, rho, l0, g), 0.0)
+            << D << "D underside";
+
+        p.az[top] = g[2];  // falling freely
+        EXPECT_NEAR(surfacePressure(p, nb.list, model, top, rho, l0, g), 0.0, 1e-9)
+            << D << "D free fall";
+        p.az[top] = 2.0;  // pushed up: apparent gravity 11.81 m/s^2
+        p.ax[top] = 3.0;  // along the surface: no weight
+        EXPECT_NEAR(surfacePressure(p, nb.list, model, top, rho, l0, g), 0.5*rho*11.81*l0, 1e-9)
+            << D << "D accelerated";
+        p.ax[side] = 4.0;  // the side face pushed into the water
+        EXPECT_NEAR(surfacePressure(p, nb.list, model, side, rho, l0, g), 0.0, 1e-9)
+            << D << "D side face, acceleration into the water";
+        p.ax[side] = -4.0;  // away from the water: a - g points outward
+        EXPECT_NEAR(surfacePressure(p, nb.list, model, side, rho, l0, g), 0.5*rho*4.0*l0, 1e-9)
+            << D << "D side face, acceleration outward";
+    }
+}
+
 } // namespace
 } // namespace mps
