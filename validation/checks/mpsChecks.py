@@ -71,13 +71,16 @@ def read_snapshot(path):
     return data
 
 
-def fluid_outside(x, types, box, eps=1e-9):
-    """(fluid particles outside 0 <= x <= LX, 0 <= z <= LZ, fluid particles,
-    all positions finite)."""
+def fluid_outside(x, types, box, eps=1e-9, breadth=None):
+    """(fluid particles outside 0 <= x <= LX, 0 <= z <= LZ (and
+    0 <= y <= breadth when given), fluid particles, all positions finite)."""
     lx, lz = box
     fluid = types == FLUID
-    out = fluid & ((x[:, 0] < -eps) | (x[:, 0] > lx + eps)
-                   | (x[:, 2] < -eps) | (x[:, 2] > lz + eps))
+    outside = ((x[:, 0] < -eps) | (x[:, 0] > lx + eps)
+               | (x[:, 2] < -eps) | (x[:, 2] > lz + eps))
+    if breadth is not None:
+        outside |= (x[:, 1] < -eps) | (x[:, 1] > breadth + eps)
+    out = fluid & outside
     return int(out.sum()), int(fluid.sum()), bool(np.all(np.isfinite(x)))
 
 
@@ -265,10 +268,13 @@ def check_contained(a):
     d = np.sign(np.linalg.det(vt.T @ u.T))
     rot = vt.T @ np.diag([1.0, 1.0, d]) @ u.T        # p1 = rot (p0 - c0) + c1
     tank = (x - c1) @ rot + c0                        # back to the tank frame
-    out, fluid, finite = fluid_outside(tank, last["type"], a.box)
+    out, fluid, finite = fluid_outside(tank, last["type"], a.box, eps=a.margin + 1e-9,
+                                       breadth=a.breadth)
+    beyond = f" by more than {a.margin:g} m" if a.margin > 0 else ""
+    across = f", 0 <= y <= {a.breadth:g}" if a.breadth is not None else ""
     report(finite and out == 0,
-           f"{a.what}: no fluid particle outside the tank 0 <= x <= {a.box[0]:g},"
-           f" 0 <= z <= {a.box[1]:g} (tank frame) at t = {snaps[-1][0]:g} s",
+           f"{a.what}: no fluid particle outside the tank 0 <= x <= {a.box[0]:g}{across},"
+           f" 0 <= z <= {a.box[1]:g}{beyond} (tank frame) at t = {snaps[-1][0]:g} s",
            f"{out} outside of {fluid}, positions finite: {finite}",
            known=a.known and finite)
 
@@ -402,6 +408,10 @@ def main():
     ct.add_argument("--end", type=float, required=True)
     ct.add_argument("--box", type=float, nargs=2, required=True, metavar=("LX", "LZ"))
     ct.add_argument("--what", default="moving tank")
+    ct.add_argument("--breadth", type=float, help="3D: check 0 <= y <= breadth too")
+    ct.add_argument("--margin", type=float, default=0.0,
+                    help="how far (m) a fluid particle's centre may lie beyond a wall face:"
+                         " l0/2 puts the limit at the wall particles' centres")
     ct.add_argument("--known", action="store_true",
                     help="particles through a wall are known: SKIP instead of FAIL")
     ct.set_defaults(func=check_contained)
