@@ -152,6 +152,7 @@ ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::
     Eigen::VectorXd r = b - A*x;
     const double target = tolerance*bNorm;
     double rNorm = r.norm();
+    report.initialResidual = rNorm/bNorm;
     if (rNorm <= target)
     {
         report.residual = rNorm/bNorm;

@@ -60,6 +60,7 @@ private:
 struct ConjugateGradientReport
 {
     int iterations = 0;
+    double initialResidual = 0;  // |b - A x|/|b| of the first guess
     double residual = 0;   // |b - A x|/|b| at the end
     bool converged = false;
 };

@@ -243,11 +243,11 @@ PressureSolveReport PressurePoisson::solve(const Particles& particles,
     const double bNorm = b_.norm();
     if (report.unknowns > 0 && bNorm > 0)
     {
-        report.initialResidual = (b_ - A_*x_).norm()/bNorm;
         const ConjugateGradientReport cg = conjugateGradient(A_, b_, x_, settings_.preconditioner,
                                                              settings_.tolerance,
                                                              settings_.maxIterations,
                                                              incompleteCholesky_);
+        report.initialResidual = cg.initialResidual;
         report.iterations = cg.iterations;
         report.finalResidual = cg.residual;
         report.converged = cg.converged;

@@ -91,6 +91,8 @@ void Solver::warmStartFromPressure()
     // solve's first guess. Every step takes it from p as a restart does
     // (not from the last solve, whose h.r was taken at the predicted
     // positions), so a resumed run repeats the uninterrupted one to the bit.
+    // (rho (g.r) here, (rho g).r in the step: they differ in the last bit,
+    // and unifying them moves the slow-sway figure by a point)
     const vec3& g = case_.gravity;
     const double rho = case_.water.rho;
     const Particles& p = particles_;
@@ -103,6 +105,14 @@ void Solver::warmStartFromPressure()
             ? p.p[i] - rho*(g[0]*p.x[i] + g[1]*p.y[i] + g[2]*p.z[i])
             : 0.0;
     }
+}
+
+double Solver::hydrostatic(std::size_t i) const
+{
+    const vec3& g = case_.gravity;
+    const double rho = case_.water.rho;
+    const Particles& p = particles_;
+    return rho*g[0]*p.x[i] + rho*g[1]*p.y[i] + rho*g[2]*p.z[i];
 }
 
 void Solver::setState(double time, double deltaT, long step)
@@ -230,7 +240,6 @@ StepReport Solver::advance(double maxStep)
     const double l0 = reference_.spacing;
     const double rho = case_.water.rho;
     const vec3 g = case_.gravity;
-    const vec3 h{rho*g[0], rho*g[1], rho*g[2]};  // grad of the hydrostatic pressure
     const bool planar = case_.tank.dimension == 2;
     diagnostics_ = StepDiagnostics{};
 
@@ -318,7 +327,6 @@ StepReport Solver::advance(double maxStep)
     // surfacePressure zero, and for dry walls)
     velocityDivergence(p, neighbours_, gradientModel_, pressureCarriers, allTypes, divergence_);
     const bool halfCell = case_.numerics.surfacePressure == "halfCell";
-    auto hydrostatic = [&](std::size_t i) { return h[0]*p.x[i] + h[1]*p.y[i] + h[2]*p.z[i]; };
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {

@@ -150,6 +150,8 @@ private:
     void updateSurface();
     void updateGradientFlags();
     void warmStartFromPressure();
+    // h.r = rho g.r at particle i: the hydrostatic part of p = q + h.r
+    double hydrostatic(std::size_t i) const;
 
     CaseDescription case_;
     Particles particles_;
@@ -171,7 +173,7 @@ private:
     VectorField work_;
     std::vector<double> divergence_;
     std::vector<double> dynamicPressure_;        // q = p - rho g.r
-    std::vector<double> dirichlet_;              // q at p = 0
+    std::vector<double> dirichlet_;              // q at the Dirichlet p (surface, dry walls)
     std::vector<double> gradientPressure_;       // q at max(p, 0)
     VectorField uStart_;                         // u^n, for the step's acceleration
     std::vector<std::uint8_t> gradientSource_;
