@@ -120,7 +120,11 @@ $checks restart whole1.0.mps split1.0.mps --tol 1e-9
 
 # --- slow sway: w = 0.2 w1, A = 0.02 m, 1.5 periods (8.1 s); l0 = 10 mm
 # (about 2 min of CPU; at 20 mm the sensor noise, about 100 Pa, buries the
-# 11 Pa signal)
+# 11 Pa signal). P1r mirrors P1 on the right wall: the quasi-static swing
+# is antisymmetric, so (P1 - P1r)/2 keeps it and cancels the slow rise of
+# the water level that the particle solver shows after about 2 s (60-120 Pa
+# at P1 over the run, ten times the signal; README, Status). P1 alone read
+# between 11.3 and 20 Pa with changes at the pressure solver's tolerance.
 slow="$run/slow0.2.mps"
 cp -r base "$slow"
 (
@@ -130,13 +134,11 @@ cp -r base "$slow"
         constant/dynamicMeshDict > /dev/null
     foamDictionary -entry endTime -set 8.1 system/controlDict > /dev/null
     foamDictionary -entry writeInterval -set 1 system/controlDict > /dev/null
+    foamDictionary -entry functions/tankProbes/sensors/P1r \
+        -add "{ location (0.8 0.175 0.25); }" system/controlDict > /dev/null
     mps > log.sloshingMPS 2>&1
 )
-# P1 reads 11.6 Pa against rho A w^2 L/2 = 10.8 Pa; the figure moves by
-# about 10 points with changes at the pressure solver's tolerance (it read
-# 12.9 Pa with Eigen's preconditioner), the signal being 1 % of the
-# hydrostatic pressure there
-$checks quasistatic "$slow" --sensor P1 --amplitude 0.02 --omega 1.1625 \
+$checks quasistatic "$slow" --sensor P1 --mirror P1r --amplitude 0.02 --omega 1.1625 \
     --omega1 5.8125 --length 0.8 --tol 0.15
 
 # --- first natural period: released from the linear first mode, 3.5 s

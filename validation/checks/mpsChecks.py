@@ -13,8 +13,8 @@ particle snapshots (mps/<time>.h5) with h5py.
     mpsChecks.py snapshot CASE
     mpsChecks.py motion CASE [--sample 400] [--tol 1e-12]
     mpsChecks.py restart WHOLE SPLIT [--tol 1e-9]
-    mpsChecks.py quasistatic CASE --sensor P1 --amplitude A --omega W
-                 --length L [--omega1 W1] [--tol 0.15]
+    mpsChecks.py quasistatic CASE --sensor P1 [--mirror P1r] --amplitude A
+                 --omega W --length L [--omega1 W1] [--tol 0.15]
     mpsChecks.py period CASE --length L --fill D [--gauge left] [--tol 0.03]
     mpsChecks.py front CASE --column L --data CSV --threshold H [--zmax 3.5]
 """
@@ -280,23 +280,39 @@ def check_contained(a):
 
 
 def check_quasistatic(a):
+    """The quasi-static wall pressure of a slow sway: the surface tilts by
+    a/g, so a wall sensor swings by rho a L/2 about its hydrostatic value,
+    and its mirror on the opposite wall by as much in antiphase. With
+    --mirror the amplitude is that of (p - p_mirror)/2, in which a slow
+    drift of the water level common to both walls cancels."""
     s = read_function_object(a.case, "tankProbes", "p")
-    j = s.names.index(a.sensor)
-    t, p = s.times, s.values[:, j]
-    if not np.all(np.isfinite(p)):
-        bad = int(np.argmax(~np.isfinite(p)))
-        report(False, f"slow sway: {a.sensor} pressure finite", f"not finite from"
-               f" t = {t[bad]:.4f} s on; the run ended at t = {t[-1]:.4f} s")
-        return
+    names = [a.sensor] + ([a.mirror] if a.mirror else [])
+    t = s.times
+    series = [s.values[:, s.names.index(n)] for n in names]
+    for name, p in zip(names, series):
+        if not np.all(np.isfinite(p)):
+            bad = int(np.argmax(~np.isfinite(p)))
+            report(False, f"slow sway: {name} pressure finite", f"not finite from"
+                   f" t = {t[bad]:.4f} s on; the run ended at t = {t[-1]:.4f} s")
+            return
     omegas = [a.omega] + ([a.omega1] if a.omega1 else [])
+    single = sinusoid_amplitude(t, series[0], omegas)[0]
+    p = (series[0] - series[1]) / 2 if a.mirror else series[0]
     amp = sinusoid_amplitude(t, p, omegas)[0]
     theory = a.rho * a.amplitude * a.omega ** 2 * a.length / 2
     err = abs(amp - theory) / theory
+    what = f"({a.sensor} - {a.mirror})/2" if a.mirror else a.sensor
+    drift = ""
+    if a.mirror:
+        early, late = t < t[0] + 1.0, t > t[-1] - 1.0
+        drift = (f"; {a.sensor} alone {single:.2f} Pa, its mean moved by"
+                 f" {float(np.mean(series[0][late]) - np.mean(series[0][early])):+.0f} Pa"
+                 f" from the first to the last second")
     report(err < a.tol,
            f"slow sway (w = {a.omega:g} rad/s, {t[-1] * a.omega / (2 * math.pi):.2f}"
-           f" periods): amplitude of {a.sensor} at w (least squares) vs"
+           f" periods): amplitude of {what} at w (least squares) vs"
            f" rho A w^2 L/2 = {theory:.2f} Pa",
-           f"{amp:.2f} Pa, error {100 * err:.1f} % < {100 * a.tol:.0f} %",
+           f"{amp:.2f} Pa, error {100 * err:.1f} % < {100 * a.tol:.0f} %{drift}",
            known=a.known)
 
 
@@ -419,6 +435,7 @@ def main():
     q = sub.add_parser("quasistatic")
     q.add_argument("case")
     q.add_argument("--sensor", default="P1")
+    q.add_argument("--mirror", help="the sensor opposite, on the other end wall")
     q.add_argument("--amplitude", type=float, required=True)
     q.add_argument("--omega", type=float, required=True)
     q.add_argument("--omega1", type=float)

@@ -92,7 +92,7 @@ struct MpsNumerics
     // pressure solve
     double pressureTolerance = 1e-8;   // relative residual
     int pressureMaxIter = 2000;
-    std::string pressurePreconditioner = "incompleteCholesky";  // or diagonal
+    std::string pressurePreconditioner = "modifiedIncompleteCholesky";  // or incompleteCholesky, diagonal
 };
 
 // The numerics a case gets where its mpsDict is silent. Only the Laplacian's

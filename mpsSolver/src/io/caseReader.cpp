@@ -352,7 +352,8 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
     n.dummyLayers = d.getOrDefault<int>("dummyLayers", n.dummyLayers);
     n.sensorRadius = above(d, "sensorRadius", n.sensorRadius, 0);
 
-    const std::vector<std::string> preconditioners{"incompleteCholesky", "diagonal"};
+    const std::vector<std::string> preconditioners{"incompleteCholesky", "modifiedIncompleteCholesky",
+                                                 "diagonal"};
     n.pressureTolerance = ranged(d, "pressureTolerance", n.pressureTolerance, 0, 1, true);
     n.pressureMaxIter = d.getOrDefault<int>("pressureMaxIter", n.pressureMaxIter);
     n.pressurePreconditioner = oneOf

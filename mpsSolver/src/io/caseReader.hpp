@@ -26,7 +26,7 @@
 //   sensorRadius        [2.1]   > 0    kernel radius of a pressure sensor
 //   pressureTolerance   [1e-8]  0..1   relative residual of the pressure solve
 //   pressureMaxIter     [2000]  >= 1
-//   pressurePreconditioner [incompleteCholesky]  or diagonal
+//   pressurePreconditioner [modifiedIncompleteCholesky]  or incompleteCholesky, diagonal
 // The last three may instead be given as
 //   pressureSolver { tolerance 1e-8; maxIter 2000; preconditioner diagonal; }
 //

@@ -11,7 +11,8 @@
 namespace mps
 {
 
-bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last, Block& b)
+bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last,
+                                    double modification, Block& b)
 {
     const int n = last - first;
     b.first = first;
@@ -20,55 +21,82 @@ bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last
     b.value.clear();
     b.diagonal.assign(static_cast<std::size_t>(n), 0.0);
 
-    // row i of L scattered into a dense row while it is built: the sum over
-    // the columns row i shares with row k is then one pass over row k
-    std::vector<double>& row = b.row;
-    row.assign(static_cast<std::size_t>(n), 0.0);
+    // U starts as the block's upper triangle of A; couplings to later
+    // blocks are dropped (block Jacobi)
     for (int i = 0; i < n; ++i)
     {
-        double aii = 0;
-        const std::size_t rowStart = b.column.size();
         for (PressureMatrix::InnerIterator it(A, first + i); it; ++it)
         {
-            const int k = static_cast<int>(it.col()) - first;
-            if (k < 0)
+            const int j = static_cast<int>(it.col()) - first;
+            if (j == i)
             {
-                continue;  // a coupling to an earlier block: dropped
+                b.diagonal[static_cast<std::size_t>(i)] = it.value();
             }
-            if (k >= i)
+            else if (j > i && j < n)
             {
-                aii = k == i ? it.value() : aii;
-                break;
+                b.column.push_back(j);
+                b.value.push_back(it.value());
             }
-            double s = it.value();
-            const std::size_t kk = static_cast<std::size_t>(k);
-            for (int e = b.start[kk]; e < b.start[kk + 1]; ++e)
-            {
-                const std::size_t ee = static_cast<std::size_t>(e);
-                s -= b.value[ee]*row[static_cast<std::size_t>(b.column[ee])];
-            }
-            const double lik = s/b.diagonal[kk];
-            row[kk] = lik;
-            b.column.push_back(k);
-            b.value.push_back(lik);
         }
-        double d = aii;
-        for (std::size_t e = rowStart; e < b.column.size(); ++e)
+        b.start[static_cast<std::size_t>(i) + 1] = static_cast<int>(b.column.size());
+    }
+
+    // right-looking: row k of U is final once its pivot is taken; it then
+    // updates the rows below it, u_ij -= u_ki u_kj where (i, j) is in the
+    // pattern, and (MIC) the diagonals of i and j where it is not
+    const auto at = [](int e) { return static_cast<std::size_t>(e); };
+    for (int k = 0; k < n; ++k)
+    {
+        const std::size_t kk = static_cast<std::size_t>(k);
+        double d = b.diagonal[kk];
+        if (modification > 0)
         {
-            d -= b.value[e]*b.value[e];
-            row[static_cast<std::size_t>(b.column[e])] = 0.0;
+            const double akk = A.coeff(first + k, first + k);
+            d = d < 0.25*akk ? akk : d;
         }
         if (!(d > 0))
         {
             return false;
         }
-        b.diagonal[static_cast<std::size_t>(i)] = std::sqrt(d);
-        b.start[static_cast<std::size_t>(i) + 1] = static_cast<int>(b.column.size());
+        const double ukk = std::sqrt(d);
+        b.diagonal[kk] = ukk;
+        const int rowBegin = b.start[kk], rowEnd = b.start[kk + 1];
+        for (int e = rowBegin; e < rowEnd; ++e)
+        {
+            b.value[at(e)] /= ukk;
+        }
+        for (int e1 = rowBegin; e1 < rowEnd; ++e1)
+        {
+            const int i = b.column[at(e1)];
+            const double uki = b.value[at(e1)];
+            b.diagonal[static_cast<std::size_t>(i)] -= uki*uki;
+            // the columns j > i of row k against row i's: both sorted
+            int p = b.start[static_cast<std::size_t>(i)];
+            const int pEnd = b.start[static_cast<std::size_t>(i) + 1];
+            for (int e2 = e1 + 1; e2 < rowEnd; ++e2)
+            {
+                const int j = b.column[at(e2)];
+                const double fill = uki*b.value[at(e2)];
+                while (p < pEnd && b.column[at(p)] < j)
+                {
+                    ++p;
+                }
+                if (p < pEnd && b.column[at(p)] == j)
+                {
+                    b.value[at(p)] -= fill;
+                }
+                else if (modification > 0)
+                {
+                    b.diagonal[static_cast<std::size_t>(i)] -= modification*fill;
+                    b.diagonal[static_cast<std::size_t>(j)] -= modification*fill;
+                }
+            }
+        }
     }
     return true;
 }
 
-bool IncompleteCholesky0::compute(const PressureMatrix& A, int blocks)
+bool IncompleteCholesky0::compute(const PressureMatrix& A, double modification, int blocks)
 {
     const int n = static_cast<int>(A.rows());
     if (blocks <= 0)
@@ -83,14 +111,15 @@ bool IncompleteCholesky0::compute(const PressureMatrix& A, int blocks)
     {
         const int first = static_cast<int>(static_cast<long>(n)*k/blocks);
         const int last = static_cast<int>(static_cast<long>(n)*(k + 1)/blocks);
-        ok = std::min(ok, factorise(A, first, last, blocks_[static_cast<std::size_t>(k)]) ? 1 : 0);
+        ok = std::min(ok, factorise(A, first, last, modification,
+                                    blocks_[static_cast<std::size_t>(k)]) ? 1 : 0);
     }
     return ok == 1;
 }
 
 void IncompleteCholesky0::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
 {
-    z.resize(r.size());
+    z = r;
     const int nBlocks = static_cast<int>(blocks_.size());
     #pragma omp parallel for schedule(static, 1)
     for (int k = 0; k < nBlocks; ++k)
@@ -98,26 +127,26 @@ void IncompleteCholesky0::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) co
         const Block& b = blocks_[static_cast<std::size_t>(k)];
         const int n = static_cast<int>(b.diagonal.size());
         double* y = z.data() + b.first;
-        const double* rb = r.data() + b.first;
-        // L y = r
+        const auto at = [](int e) { return static_cast<std::size_t>(e); };
+        // U^T y = r, column by column of U^T (row by row of U)
         for (int i = 0; i < n; ++i)
-        {
-            double s = rb[i];
-            for (int e = b.start[static_cast<std::size_t>(i)]; e < b.start[static_cast<std::size_t>(i) + 1]; ++e)
-            {
-                s -= b.value[static_cast<std::size_t>(e)]*y[b.column[static_cast<std::size_t>(e)]];
-            }
-            y[i] = s/b.diagonal[static_cast<std::size_t>(i)];
-        }
-        // L^T z = y, column by column of L^T (row by row of L, backwards)
-        for (int i = n - 1; i >= 0; --i)
         {
             y[i] /= b.diagonal[static_cast<std::size_t>(i)];
             const double yi = y[i];
-            for (int e = b.start[static_cast<std::size_t>(i)]; e < b.start[static_cast<std::size_t>(i) + 1]; ++e)
+            for (int e = b.start[at(i)]; e < b.start[at(i) + 1]; ++e)
             {
-                y[b.column[static_cast<std::size_t>(e)]] -= b.value[static_cast<std::size_t>(e)]*yi;
+                y[b.column[at(e)]] -= b.value[at(e)]*yi;
             }
+        }
+        // U z = y, row by row backwards
+        for (int i = n - 1; i >= 0; --i)
+        {
+            double s = y[i];
+            for (int e = b.start[at(i)]; e < b.start[at(i) + 1]; ++e)
+            {
+                s -= b.value[at(e)]*y[b.column[at(e)]];
+            }
+            y[i] = s/b.diagonal[static_cast<std::size_t>(i)];
         }
     }
 }
@@ -135,7 +164,10 @@ ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::
         report.converged = true;
         return report;
     }
-    const bool useIc = preconditioner == PressurePreconditioner::incompleteCholesky && ic.compute(A);
+    const bool useIc =
+        (preconditioner == PressurePreconditioner::incompleteCholesky && ic.compute(A, 0))
+     || (preconditioner == PressurePreconditioner::modifiedIncompleteCholesky
+         && ic.compute(A, IncompleteCholesky0::modifiedRelaxation));
     const Eigen::VectorXd inverseDiagonal = useIc ? Eigen::VectorXd() : Eigen::VectorXd(A.diagonal().cwiseInverse());
     auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z)
     {

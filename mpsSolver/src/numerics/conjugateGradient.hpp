@@ -10,6 +10,14 @@
 //     pattern, with no allocation beyond L: Eigen's IncompleteCholesky
 //     (with fill-in, kept in linked lists) cost as much to build as the
 //     whole PCG at l0 = 4 mm.
+//   - modified IC(0), MIC(0) (Gustafsson 1978): the fill-in IC(0) drops is
+//     subtracted from the diagonal instead, so that L L^T has the row sums
+//     of A and the smooth (long-wave) error, the one CG converges on
+//     slowest, is preconditioned almost exactly. On a Poisson problem the
+//     iteration count grows as h^-1/2 instead of h^-1. The compensation is
+//     relaxed (a factor 0.97 of the dropped fill-in) and a pivot that would
+//     fall below a quarter of a_ii keeps a_ii, as is usual, so that nearly
+//     singular (Neumann) regions do not make the factor ill-conditioned.
 //   - the diagonal (Jacobi).
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -33,26 +41,32 @@ using PressureMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 class IncompleteCholesky0
 {
 public:
+    // The share of the dropped fill-in moved to the diagonal: 0 for IC(0),
+    // modifiedRelaxation for MIC(0)
+    static constexpr double modifiedRelaxation = 0.97;
+
     // Factorises the symmetric A (both triangles stored, columns sorted in
     // each row, as Eigen keeps a compressed matrix) in the given number of
     // row blocks (0: one per OpenMP thread). False on a pivot <= 0.
-    bool compute(const PressureMatrix& A, int blocks = 0);
+    bool compute(const PressureMatrix& A, double modification = 0, int blocks = 0);
 
     // z = (L L^T)^-1 r
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
 
 private:
-    // One diagonal block of L: its rows first..first + size - 1, row by
-    // row, the strictly lower entries (global column numbers)
+    // One diagonal block of U = L^T: its rows first..first + size - 1, row
+    // by row, the strictly upper entries (columns local to the block). Row
+    // k of U is column k of L, which is what the right-looking (column by
+    // column) factorisation produces and updates.
     struct Block
     {
         int first = 0;
         std::vector<int> start, column;
         std::vector<double> value, diagonal;
-        std::vector<double> row;  // workspace: the row being factorised
     };
 
-    static bool factorise(const PressureMatrix& A, int first, int last, Block& b);
+    static bool factorise(const PressureMatrix& A, int first, int last, double modification,
+                          Block& b);
 
     std::vector<Block> blocks_;
 };
@@ -65,11 +79,11 @@ struct ConjugateGradientReport
     bool converged = false;
 };
 
-enum class PressurePreconditioner { incompleteCholesky, diagonal };
+enum class PressurePreconditioner { incompleteCholesky, modifiedIncompleteCholesky, diagonal };
 
 // Solves A x = b from the guess in x, to |b - A x| <= tolerance |b| or
-// maxIterations. incompleteCholesky falls back to diagonal when IC(0) does
-// not exist. ic is the factorisation's storage, kept by the caller from one
+// maxIterations. The incomplete Cholesky preconditioners fall back to
+// diagonal when the factor does not exist. ic is the factorisation's storage, kept by the caller from one
 // solve to the next so that a time step allocates nothing new.
 ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::VectorXd& b,
                                           Eigen::VectorXd& x, PressurePreconditioner preconditioner,

@@ -3,6 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "neighbourSearch.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -111,9 +113,9 @@ void CellList::cellOf(std::size_t i, int& cx, int& cy, int& cz) const
 
 void NeighbourList::build(const Particles& particles, const CellList& cells, double radius)
 {
-    if (!(radius > 0) || radius > cells.cellSize()*(1 + 1e-12))
+    if (!(radius > 0))
     {
-        throw std::invalid_argument("NeighbourList: radius must be positive and at most the cell size");
+        throw std::invalid_argument("NeighbourList: radius must be positive");
     }
     radius_ = radius;
     const std::size_t n = particles.size();
@@ -122,15 +124,18 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
     const double* y = particles.y.data();
     const double* z = particles.z.data();
     const std::vector<std::int32_t>& sorted = cells.sorted();
+    // cells of about half the radius: 5 x 5 (x 5) of them hold fewer
+    // candidates than 3 x 3 (x 3) cells of the radius, by 30 % (40 %)
+    const int reach = static_cast<int>(std::ceil(radius/cells.cellSize()*(1 - 1e-12)));
 
     // Visits the candidates of i in a fixed order; f(j) for each neighbour.
     auto visit = [&](std::size_t i, auto&& f)
     {
         int cx, cy, cz;
         cells.cellOf(i, cx, cy, cz);
-        for (int kz = std::max(cz - 1, 0); kz <= std::min(cz + 1, cells.cellsZ() - 1); ++kz)
-            for (int ky = std::max(cy - 1, 0); ky <= std::min(cy + 1, cells.cellsY() - 1); ++ky)
-                for (int kx = std::max(cx - 1, 0); kx <= std::min(cx + 1, cells.cellsX() - 1); ++kx)
+        for (int kz = std::max(cz - reach, 0); kz <= std::min(cz + reach, cells.cellsZ() - 1); ++kz)
+            for (int ky = std::max(cy - reach, 0); ky <= std::min(cy + reach, cells.cellsY() - 1); ++ky)
+                for (int kx = std::max(cx - reach, 0); kx <= std::min(cx + reach, cells.cellsX() - 1); ++kx)
                 {
                     const std::size_t c = cells.cellIndex(kx, ky, kz);
                     for (std::int32_t s = cells.cellBegin(c); s < cells.cellBegin(c + 1); ++s)
@@ -149,25 +154,35 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
                 }
     };
 
-    // Two passes (count, then fill) keep the rows contiguous without locks.
+    // One pass: each thread fills its own contiguous range of rows into its
+    // own buffer, and the buffers are then copied end to end (the search
+    // itself costs far more than the copy)
     offsets_.assign(n + 1, 0);
-    #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i)
+    #pragma omp parallel
     {
-        std::size_t count = 0;
-        visit(i, [&](std::int32_t) { ++count; });
-        offsets_[i + 1] = count;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        offsets_[i + 1] += offsets_[i];
-    }
-    indices_.resize(offsets_[n]);
-    #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        std::size_t k = offsets_[i];
-        visit(i, [&](std::int32_t j) { indices_[k++] = j; });
+        #pragma omp single
+        threadIndices_.resize(static_cast<std::size_t>(omp_get_num_threads()));
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t nt = threadIndices_.size();
+        const std::size_t first = n*t/nt, last = n*(t + 1)/nt;
+        std::vector<std::int32_t>& mine = threadIndices_[t];
+        mine.clear();
+        for (std::size_t i = first; i < last; ++i)
+        {
+            const std::size_t before = mine.size();
+            visit(i, [&](std::int32_t j) { mine.push_back(j); });
+            offsets_[i + 1] = mine.size() - before;
+        }
+        #pragma omp barrier
+        #pragma omp single
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            offsets_[i + 1] += offsets_[i];
+        }
+        #pragma omp single nowait
+        indices_.resize(offsets_[n]);
+        #pragma omp barrier
+        std::copy(mine.begin(), mine.end(), indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[first]));
     }
 }
 

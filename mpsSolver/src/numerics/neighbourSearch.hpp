@@ -60,9 +60,10 @@ private:
 class NeighbourList
 {
 public:
-    // Every pair i != j with |r_ij| < radius; radius <= cells.cellSize().
-    // Within a row, neighbours come in cell order, then ascending index, so
-    // the list (and every sum over it) does not depend on the thread count.
+    // Every pair i != j with |r_ij| < radius, from the cells within
+    // ceil(radius/cells.cellSize()) of each particle's. Within a row,
+    // neighbours come in cell order, then ascending index, so the list (and
+    // every sum over it) does not depend on the thread count.
     void build(const Particles& particles, const CellList& cells, double radius);
 
     double radius() const { return radius_; }
@@ -76,6 +77,7 @@ private:
     double radius_ = 0;
     std::vector<std::size_t> offsets_;
     std::vector<std::int32_t> indices_;
+    std::vector<std::vector<std::int32_t>> threadIndices_;  // workspace of build()
 };
 
 } // namespace mps

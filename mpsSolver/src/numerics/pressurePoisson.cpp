@@ -28,6 +28,10 @@ PressureSolverSettings PressureSolverSettings::from(const MpsNumerics& numerics)
     {
         s.preconditioner = Preconditioner::incompleteCholesky;
     }
+    else if (numerics.pressurePreconditioner == "modifiedIncompleteCholesky")
+    {
+        s.preconditioner = Preconditioner::modifiedIncompleteCholesky;
+    }
     else if (numerics.pressurePreconditioner == "diagonal")
     {
         s.preconditioner = Preconditioner::diagonal;
@@ -36,7 +40,7 @@ PressureSolverSettings PressureSolverSettings::from(const MpsNumerics& numerics)
     {
         throw std::invalid_argument("mpsDict: pressurePreconditioner '"
             + numerics.pressurePreconditioner
-            + "' is not one of incompleteCholesky, diagonal");
+            + "' is not one of incompleteCholesky, modifiedIncompleteCholesky, diagonal");
     }
     return s;
 }

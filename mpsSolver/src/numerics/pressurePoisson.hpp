@@ -57,7 +57,7 @@ struct PressureSolverSettings
 
     double tolerance = 1e-8;   // relative residual |b - A p|/|b|
     int maxIterations = 2000;
-    Preconditioner preconditioner = Preconditioner::incompleteCholesky;
+    Preconditioner preconditioner = Preconditioner::modifiedIncompleteCholesky;
     double soundSpeed = 1500;  // m/s, of the closed-cluster compressibility
 
     // Throws std::invalid_argument on an unknown preconditioner name or a

@@ -160,7 +160,7 @@ void Solver::moveWalls(double t)
 void Solver::buildNeighbours()
 {
     const double radius = std::max(reference_.numberDensityRadius, reference_.laplacianRadius) + skin_;
-    cells_.build(particles_, radius);
+    cells_.build(particles_, 0.5*radius);  // see NeighbourList::build
     neighbours_.build(particles_, cells_, radius);
     xBuilt_ = particles_.x;
     yBuilt_ = particles_.y;

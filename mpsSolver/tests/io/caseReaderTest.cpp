@@ -280,7 +280,7 @@ INSTANTIATE_TEST_SUITE_P(mpsDict, caseReaderErrors, ::testing::Values(
     BadCase{"system/mpsDict", "collisionDistance     0.45;", "collisionDistance 0;", "collisionDistance", "collisionDistance 0", "must lie in (0, 1]"},
     BadCase{"system/mpsDict", "maxCo                 0.12;", "maxCo 2;", "maxCo", "maxCo 2", "must lie in (0, 1]"},
     BadCase{"system/mpsDict", "dummyLayers           3;", "dummyLayers 2.5;", "dummyLayers", "dummyLayers 2.5", "expected an integer"},
-    BadCase{"system/mpsDict", "preconditioner  diagonal;", "preconditioner  ilu;", "preconditioner", "ilu", "'ilu' is not one of: incompleteCholesky, diagonal"},
+    BadCase{"system/mpsDict", "preconditioner  diagonal;", "preconditioner  ilu;", "preconditioner", "ilu", "'ilu' is not one of: incompleteCholesky, modifiedIncompleteCholesky, diagonal"},
     BadCase{"system/mpsDict", "maxIter         500;", "maxIter 0;", "maxIter", "maxIter 0", "must be at least 1"},
     BadCase{"system/mpsDict", "maxIter         500;", "maxIters 500;", "maxIters", "maxIters", "is not known in dictionary 'pressureSolver' (did you mean 'maxIter'?)"},
     BadCase{"system/mpsDict", "sensorRadius          2.5;", "sensorRadius 2.5;\npressureTolerance 1e-6;", "pressureTolerance", "pressureTolerance", "given both here and in pressureSolver"}

@@ -8,6 +8,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 namespace mps
@@ -42,7 +43,7 @@ TEST(IncompleteCholesky0, IsTheExactCholeskyOfATridiagonalMatrix)
     // a tridiagonal matrix has no fill-in: IC(0) = Cholesky, M^-1 = A^-1
     const PressureMatrix A = laplacian2D(50, 1);
     IncompleteCholesky0 ic;
-    ASSERT_TRUE(ic.compute(A, 1));
+    ASSERT_TRUE(ic.compute(A, 0, 1));
     Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(50, -1.0, 2.0);
     Eigen::VectorXd z;
     ic.apply(r, z);
@@ -55,7 +56,7 @@ TEST(IncompleteCholesky0, InTwoBlocksDropsOnlyTheCouplingBetweenThem)
     // A z - r is zero except in the two rows next to the cut
     const PressureMatrix A = laplacian2D(50, 1);
     IncompleteCholesky0 ic;
-    ASSERT_TRUE(ic.compute(A, 2));
+    ASSERT_TRUE(ic.compute(A, 0, 2));
     const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(50, -1.0, 2.0);
     Eigen::VectorXd z;
     ic.apply(r, z);
@@ -81,32 +82,108 @@ TEST(IncompleteCholesky0, RefusesAMatrixThatIsNotPositiveDefinite)
     EXPECT_FALSE(ic.compute(A));
 }
 
+TEST(IncompleteCholesky0, ModifiedKeepsTheRowSumsOfA)
+{
+    // with the whole dropped fill-in on the diagonal, L L^T e = A e
+    // (Gustafsson's condition), so M^-1 A e = e; IC(0) does not have it
+    const PressureMatrix A = laplacian2D(30, 20);
+    const Eigen::VectorXd e = Eigen::VectorXd::Ones(A.rows());
+    const Eigen::VectorXd Ae = A*e;
+    IncompleteCholesky0 mic, ic;
+    ASSERT_TRUE(mic.compute(A, 1.0, 1));
+    ASSERT_TRUE(ic.compute(A, 0.0, 1));
+    Eigen::VectorXd z;
+    mic.apply(Ae, z);
+    EXPECT_LT((z - e).lpNorm<Eigen::Infinity>(), 1e-10);
+    ic.apply(Ae, z);
+    EXPECT_GT((z - e).lpNorm<Eigen::Infinity>(), 0.1);
+}
+
+TEST(IncompleteCholesky0, ModifiedSurvivesANearlySingularMatrix)
+{
+    // Neumann on every side but a tiny shift: row sums ~ 0, where MIC(0)
+    // pivots shrink towards zero; the relaxed one with its floor of a_ii/4
+    // factorises and preconditions
+    PressureMatrix A = laplacian2D(30, 30);
+    for (Eigen::Index i = 0; i < A.rows(); ++i)
+    {
+        double offDiagonal = 0;
+        for (PressureMatrix::InnerIterator it(A, i); it; ++it)
+        {
+            offDiagonal += it.col() != i ? it.value() : 0.0;
+        }
+        A.coeffRef(i, i) = -offDiagonal + 1e-6;
+    }
+    IncompleteCholesky0 mic;
+    ASSERT_TRUE(mic.compute(A, IncompleteCholesky0::modifiedRelaxation, 1));
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 1.0);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const ConjugateGradientReport r = conjugateGradient(
+        A, b, x, PressurePreconditioner::modifiedIncompleteCholesky, 1e-8, 2000, mic);
+    EXPECT_TRUE(r.converged) << r.iterations;
+    EXPECT_LT((A*x - b).norm(), 1.0001e-8*b.norm());
+}
+
+// A smooth right-hand side of the given frequency per row.
+Eigen::VectorXd smoothSource(Eigen::Index size, double frequency)
+{
+    Eigen::VectorXd b(size);
+    for (Eigen::Index i = 0; i < size; ++i)
+    {
+        b[i] = std::sin(frequency*static_cast<double>(i)) + 0.5;
+    }
+    return b;
+}
+
+struct Solved
+{
+    ConjugateGradientReport report;
+    Eigen::VectorXd x;
+};
+
+// A x = b from x = 0.
+Solved solveFromZero(const PressureMatrix& A, const Eigen::VectorXd& b,
+                     PressurePreconditioner preconditioner, double tolerance)
+{
+    IncompleteCholesky0 workspace;
+    Solved s{{}, Eigen::VectorXd::Zero(b.size())};
+    s.report = conjugateGradient(A, b, s.x, preconditioner, tolerance, 2000, workspace);
+    return s;
+}
+
+TEST(ConjugateGradient, ModifiedIcNeedsFewerIterationsOnALargePoissonProblem)
+{
+    // the iteration counts go as h^-1 (IC) and h^-1/2 (MIC): on 160 x 160
+    // MIC needs well under two thirds of IC's (measured: see the output)
+    const PressureMatrix A = laplacian2D(160, 160);
+    const Eigen::VectorXd b = smoothSource(A.rows(), 0.01);
+    const Solved ic = solveFromZero(A, b, PressurePreconditioner::incompleteCholesky, 1e-8);
+    const Solved mic = solveFromZero(A, b, PressurePreconditioner::modifiedIncompleteCholesky, 1e-8);
+    ASSERT_TRUE(ic.report.converged);
+    ASSERT_TRUE(mic.report.converged);
+    std::cout << "160 x 160 Poisson: IC(0) " << ic.report.iterations << ", MIC(0) "
+              << mic.report.iterations << " iterations\n";
+    EXPECT_LT(mic.report.iterations, ic.report.iterations*2/3);
+    EXPECT_LT((mic.x - ic.x).norm(), 1e-5*ic.x.norm());
+}
+
 TEST(ConjugateGradient, MatchesADirectSolveAndIcNeedsFewerIterations)
 {
     const PressureMatrix A = laplacian2D(40, 30);
-    Eigen::VectorXd b(A.rows());
-    for (Eigen::Index i = 0; i < b.size(); ++i)
-    {
-        b[i] = std::sin(0.1*static_cast<double>(i)) + 0.5;
-    }
+    const Eigen::VectorXd b = smoothSource(A.rows(), 0.1);
     const Eigen::SparseMatrix<double> columnMajor = A;
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(columnMajor);
     const Eigen::VectorXd exact = direct.solve(b);
 
-    IncompleteCholesky0 workspace;
-    Eigen::VectorXd xIc = Eigen::VectorXd::Zero(b.size());
-    Eigen::VectorXd xDiag = Eigen::VectorXd::Zero(b.size());
-    const ConjugateGradientReport ic = conjugateGradient(
-        A, b, xIc, PressurePreconditioner::incompleteCholesky, 1e-10, 1000, workspace);
-    const ConjugateGradientReport diag = conjugateGradient(
-        A, b, xDiag, PressurePreconditioner::diagonal, 1e-10, 1000, workspace);
-    ASSERT_TRUE(ic.converged);
-    ASSERT_TRUE(diag.converged);
-    EXPECT_LT((A*xIc - b).norm(), 1e-10*b.norm()*1.0001);
+    const Solved ic = solveFromZero(A, b, PressurePreconditioner::incompleteCholesky, 1e-10);
+    const Solved diag = solveFromZero(A, b, PressurePreconditioner::diagonal, 1e-10);
+    ASSERT_TRUE(ic.report.converged);
+    ASSERT_TRUE(diag.report.converged);
+    EXPECT_LT((A*ic.x - b).norm(), 1e-10*b.norm()*1.0001);
     // error <= cond(A) x residual; cond of this Laplacian is about 500
-    EXPECT_LT((xIc - exact).norm(), 1e-6*exact.norm());
-    EXPECT_LT((xDiag - exact).norm(), 1e-6*exact.norm());
-    EXPECT_LT(ic.iterations, diag.iterations*2/3);
+    EXPECT_LT((ic.x - exact).norm(), 1e-6*exact.norm());
+    EXPECT_LT((diag.x - exact).norm(), 1e-6*exact.norm());
+    EXPECT_LT(ic.report.iterations, diag.report.iterations*2/3);
 }
 
 TEST(ConjugateGradient, StartsFromTheGuessAndStopsAtOnceOnTheSolution)

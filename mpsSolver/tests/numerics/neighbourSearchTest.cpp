@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <random>
 #include <set>
@@ -60,6 +62,50 @@ TEST(NeighbourSearch, FindsExactlyThePairsWithinTheRadius)
         }
         EXPECT_EQ(found.size(), nb.list.pairs()) << "duplicate neighbours";
         EXPECT_EQ(found, bruteForcePairs(p, radius)) << D << "D";
+    }
+}
+
+TEST(NeighbourSearch, CellsSmallerThanTheRadiusGiveTheSameListOnAnyThreadCount)
+{
+    // the solver bins in cells of half the radius; a third must do as well,
+    // and the rows must not depend on the number of threads filling them
+    const auto rows = [](const NeighbourList& list, std::size_t i)
+    {
+        std::vector<int> row;
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k)
+        {
+            row.push_back(list.neighbour(k));
+        }
+        return row;
+    };
+    const int threadsBefore = omp_get_max_threads();
+    for (int D : {2, 3})
+    {
+        const Particles p = randomParticles(D, 1500, 11u + unsigned(D));
+        const double radius = 0.011;
+        const auto whole = test::neighbourhood(p, radius);
+        for (double fraction : {0.5, 0.34})
+        {
+            CellList cells;
+            cells.build(p, fraction*radius);
+            std::vector<NeighbourList> lists(3);
+            for (int threads = 1; threads <= 3; ++threads)
+            {
+                omp_set_num_threads(threads);
+                lists[std::size_t(threads - 1)].build(p, cells, radius);
+            }
+            omp_set_num_threads(threadsBefore);
+            ASSERT_EQ(lists[0].pairs(), whole.list.pairs()) << D << "D, cells " << fraction;
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                std::vector<int> mine = rows(lists[0], i), theirs = rows(whole.list, i);
+                EXPECT_EQ(rows(lists[1], i), mine) << "2 threads, particle " << i;
+                EXPECT_EQ(rows(lists[2], i), mine) << "3 threads, particle " << i;
+                std::sort(mine.begin(), mine.end());
+                std::sort(theirs.begin(), theirs.end());
+                ASSERT_EQ(mine, theirs) << D << "D, cells " << fraction << ", particle " << i;
+            }
+        }
     }
 }
 

@@ -145,16 +145,22 @@ TEST(PressurePoisson, PreconditionersGiveTheSamePressure)
 {
     CaseDescription c = column();
     c.numerics.pressureTolerance = 1e-10;
+    ASSERT_EQ(c.numerics.pressurePreconditioner, "modifiedIncompleteCholesky");  // the default
+    Solver mic(c, generateParticles(c));
+    c.numerics.pressurePreconditioner = "incompleteCholesky";
     Solver ic(c, generateParticles(c));
     c.numerics.pressurePreconditioner = "diagonal";
     Solver diagonal(c, generateParticles(c));
+    const StepReport m = mic.advance(1.0);
     const StepReport a = ic.advance(1.0);
     const StepReport b = diagonal.advance(1.0);
+    EXPECT_LT(m.pressureIterations, b.pressureIterations);  // (MIC gains on large problems only)
     EXPECT_LT(a.pressureIterations, b.pressureIterations);
     const double scale = c.water.rho*9.81*c.tank.fillDepth;
     for (std::size_t i = 0; i < ic.particles().size(); ++i)
     {
         EXPECT_NEAR(ic.particles().p[i], diagonal.particles().p[i], 1e-7*scale);
+        EXPECT_NEAR(mic.particles().p[i], diagonal.particles().p[i], 1e-7*scale);
     }
 }
 
