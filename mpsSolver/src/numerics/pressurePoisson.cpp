@@ -82,7 +82,9 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
     const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(particle_.size());
     const double r2max = model.radius*model.radius;
 
-    // Calls f(j, W_ij) for the fluid and wall neighbours of particle i.
+    // Calls f(j, r_ij^2) for the fluid and wall neighbours of particle i
+    // within the Laplacian's radius (the weight is left to f: counting
+    // the row lengths needs none).
     auto forCarriers = [&](std::size_t i, auto&& f)
     {
         for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k)
@@ -98,7 +100,7 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
             const double r2 = dx*dx + dy*dy + dz*dz;
             if (r2 < r2max)
             {
-                f(j, kernelWeight(std::sqrt(r2), model.radius));
+                f(j, r2);
             }
         }
     };
@@ -146,8 +148,9 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
             entries.clear();
             double diagonal = 0, known = 0;
             bool touches = false;
-            forCarriers(i, [&](std::size_t j, double w)
+            forCarriers(i, [&](std::size_t j, double r2)
             {
+                const double w = kernelWeight(std::sqrt(r2), model.radius);
                 diagonal += w;
                 if (row_[j] >= 0)
                 {
