@@ -156,7 +156,8 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
 
     // One pass: each thread fills its own contiguous range of rows into its
     // own buffer, and the buffers are then copied end to end (the search
-    // itself costs far more than the copy)
+    // itself costs far more than the copy). The first thread's buffer is
+    // the list itself, so that only the other threads' rows are held twice.
     offsets_.assign(n + 1, 0);
     #pragma omp parallel
     {
@@ -165,7 +166,7 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
         const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t nt = threadIndices_.size();
         const std::size_t first = n*t/nt, last = n*(t + 1)/nt;
-        std::vector<std::int32_t>& mine = threadIndices_[t];
+        std::vector<std::int32_t>& mine = t == 0 ? indices_ : threadIndices_[t];
         mine.clear();
         for (std::size_t i = first; i < last; ++i)
         {
@@ -175,14 +176,18 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
         }
         #pragma omp barrier
         #pragma omp single
-        for (std::size_t i = 0; i < n; ++i)
         {
-            offsets_[i + 1] += offsets_[i];
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                offsets_[i + 1] += offsets_[i];
+            }
+            indices_.resize(offsets_[n]);  // keeps the first thread's rows
         }
-        #pragma omp single nowait
-        indices_.resize(offsets_[n]);
-        #pragma omp barrier
-        std::copy(mine.begin(), mine.end(), indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[first]));
+        if (t > 0)
+        {
+            std::copy(mine.begin(), mine.end(),
+                      indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[first]));
+        }
     }
 }
 
