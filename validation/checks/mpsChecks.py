@@ -296,7 +296,6 @@ def check_quasistatic(a):
                    f" t = {t[bad]:.4f} s on; the run ended at t = {t[-1]:.4f} s")
             return
     omegas = [a.omega] + ([a.omega1] if a.omega1 else [])
-    single = sinusoid_amplitude(t, series[0], omegas)[0]
     p = (series[0] - series[1]) / 2 if a.mirror else series[0]
     amp = sinusoid_amplitude(t, p, omegas)[0]
     theory = a.rho * a.amplitude * a.omega ** 2 * a.length / 2
@@ -305,6 +304,7 @@ def check_quasistatic(a):
     drift = ""
     if a.mirror:
         early, late = t < t[0] + 1.0, t > t[-1] - 1.0
+        single = sinusoid_amplitude(t, series[0], omegas)[0]
         drift = (f"; {a.sensor} alone {single:.2f} Pa, its mean moved by"
                  f" {float(np.mean(series[0][late]) - np.mean(series[0][early])):+.0f} Pa"
                  f" from the first to the last second")

@@ -20,6 +20,7 @@ bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last
     b.column.clear();
     b.value.clear();
     b.diagonal.assign(static_cast<std::size_t>(n), 0.0);
+    b.original.assign(modification > 0 ? static_cast<std::size_t>(n) : 0, 0.0);
 
     // U starts as the block's upper triangle of A; couplings to later
     // blocks are dropped (block Jacobi)
@@ -31,6 +32,10 @@ bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last
             if (j == i)
             {
                 b.diagonal[static_cast<std::size_t>(i)] = it.value();
+                if (modification > 0)
+                {
+                    b.original[static_cast<std::size_t>(i)] = it.value();
+                }
             }
             else if (j > i && j < n)
             {
@@ -49,10 +54,9 @@ bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last
     {
         const std::size_t kk = static_cast<std::size_t>(k);
         double d = b.diagonal[kk];
-        if (modification > 0)
+        if (modification > 0 && d < 0.25*b.original[kk])
         {
-            const double akk = A.coeff(first + k, first + k);
-            d = d < 0.25*akk ? akk : d;
+            d = b.original[kk];
         }
         if (!(d > 0))
         {
@@ -164,10 +168,10 @@ ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::
         report.converged = true;
         return report;
     }
-    const bool useIc =
-        (preconditioner == PressurePreconditioner::incompleteCholesky && ic.compute(A, 0))
-     || (preconditioner == PressurePreconditioner::modifiedIncompleteCholesky
-         && ic.compute(A, IncompleteCholesky0::modifiedRelaxation));
+    const double modification =
+        preconditioner == PressurePreconditioner::modifiedIncompleteCholesky
+      ? IncompleteCholesky0::modifiedRelaxation : 0.0;
+    const bool useIc = preconditioner != PressurePreconditioner::diagonal && ic.compute(A, modification);
     const Eigen::VectorXd inverseDiagonal = useIc ? Eigen::VectorXd() : Eigen::VectorXd(A.diagonal().cwiseInverse());
     auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z)
     {

@@ -35,9 +35,9 @@ using PressureMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 //
 // With several OpenMP threads the rows are cut into one contiguous block per
 // thread and the couplings between blocks are dropped (block Jacobi with an
-// IC(0) per block), so that the triangular solves run in parallel. The
-// particles are numbered along the lattice, so a block is a slab of the
-// tank and few couplings are lost. One thread: plain IC(0).
+// incomplete factor per block), so that the triangular solves run in
+// parallel. The particles are numbered along the lattice, so a block is a
+// slab of the tank and few couplings are lost. One thread: one factor.
 class IncompleteCholesky0
 {
 public:
@@ -63,6 +63,7 @@ private:
         int first = 0;
         std::vector<int> start, column;
         std::vector<double> value, diagonal;
+        std::vector<double> original;  // MIC only: a_ii, for the pivot floor
     };
 
     static bool factorise(const PressureMatrix& A, int first, int last, double modification,
@@ -83,8 +84,9 @@ enum class PressurePreconditioner { incompleteCholesky, modifiedIncompleteCholes
 
 // Solves A x = b from the guess in x, to |b - A x| <= tolerance |b| or
 // maxIterations. The incomplete Cholesky preconditioners fall back to
-// diagonal when the factor does not exist. ic is the factorisation's storage, kept by the caller from one
-// solve to the next so that a time step allocates nothing new.
+// diagonal when the factor does not exist. ic is the factorisation's
+// storage, kept by the caller from one solve to the next so that a time
+// step allocates nothing new.
 ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::VectorXd& b,
                                           Eigen::VectorXd& x, PressurePreconditioner preconditioner,
                                           double tolerance, int maxIterations,

@@ -77,7 +77,7 @@ private:
     double radius_ = 0;
     std::vector<std::size_t> offsets_;
     std::vector<std::int32_t> indices_;
-    std::vector<std::vector<std::int32_t>> threadIndices_;  // workspace of build()
+    std::vector<std::vector<std::int32_t>> threadIndices_;  // build()'s rows of threads 1, 2, ...
 };
 
 } // namespace mps
