@@ -48,13 +48,26 @@ bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last
 
     // right-looking: row k of U is final once its pivot is taken; it then
     // updates the rows below it, u_ij -= u_ki u_kj where (i, j) is in the
-    // pattern, and (MIC) the diagonals of i and j where it is not
+    // pattern, and (MIC) the diagonals of i and j where it is not.
+    //
+    // Row k is scattered once into slot[] (column -> 1 + its place in row
+    // k, 0 for any other column), so that each row i it updates is walked
+    // once, without a search and without a branch: a column of row i that
+    // row k lacks reads the zero kept in rowK[0]. The fill MIC drops is
+    // what is left of row k's sums once the kept part is taken off:
+    //   at i (row k's e-th entry): u_ki (sum over row k after e - kept),
+    //   at j (row k's f-th entry): u_kj (sum over row k before f - kept).
     const auto at = [](int e) { return static_cast<std::size_t>(e); };
+    const bool modified = modification > 0;
+    std::vector<int>& slot = b.slot;
+    slot.assign(static_cast<std::size_t>(n), 0);
+    std::vector<double>& rowK = b.rowK;
+    std::vector<double>& keptAtJ = b.keptAtJ;
     for (int k = 0; k < n; ++k)
     {
         const std::size_t kk = static_cast<std::size_t>(k);
         double d = b.diagonal[kk];
-        if (modification > 0 && d < 0.25*b.original[kk])
+        if (modified && d < 0.25*b.original[kk])
         {
             d = b.original[kk];
         }
@@ -65,36 +78,53 @@ bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last
         const double ukk = std::sqrt(d);
         b.diagonal[kk] = ukk;
         const int rowBegin = b.start[kk], rowEnd = b.start[kk + 1];
+        const int length = rowEnd - rowBegin;
+        rowK.assign(static_cast<std::size_t>(length) + 1, 0.0);
+        keptAtJ.assign(static_cast<std::size_t>(length) + 1, 0.0);
+        double rowSum = 0;
         for (int e = rowBegin; e < rowEnd; ++e)
         {
             b.value[at(e)] /= ukk;
+            rowK[at(e - rowBegin) + 1] = b.value[at(e)];
+            slot[at(b.column[at(e)])] = e - rowBegin + 1;
+            rowSum += b.value[at(e)];
         }
+        double before = 0;  // sum of row k ahead of entry e1
         for (int e1 = rowBegin; e1 < rowEnd; ++e1)
         {
             const int i = b.column[at(e1)];
             const double uki = b.value[at(e1)];
-            b.diagonal[static_cast<std::size_t>(i)] -= uki*uki;
-            // the columns j > i of row k against row i's: both sorted
-            int p = b.start[static_cast<std::size_t>(i)];
-            const int pEnd = b.start[static_cast<std::size_t>(i) + 1];
-            for (int e2 = e1 + 1; e2 < rowEnd; ++e2)
+            double kept = 0;
+            for (int p = b.start[at(i)]; p < b.start[at(i) + 1]; ++p)
             {
-                const int j = b.column[at(e2)];
-                const double fill = uki*b.value[at(e2)];
-                while (p < pEnd && b.column[at(p)] < j)
-                {
-                    ++p;
-                }
-                if (p < pEnd && b.column[at(p)] == j)
-                {
-                    b.value[at(p)] -= fill;
-                }
-                else if (modification > 0)
-                {
-                    b.diagonal[static_cast<std::size_t>(i)] -= modification*fill;
-                    b.diagonal[static_cast<std::size_t>(j)] -= modification*fill;
-                }
+                const int s = slot[at(b.column[at(p)])];
+                const double ukj = rowK[at(s)];
+                b.value[at(p)] -= uki*ukj;
+                kept += ukj;
+                keptAtJ[at(s)] += uki;
             }
+            before += uki;
+            double& di = b.diagonal[at(i)];
+            di -= uki*uki;
+            if (modified)
+            {
+                di -= modification*uki*(rowSum - before - kept);
+            }
+        }
+        if (modified)
+        {
+            double ahead = 0;
+            for (int e2 = rowBegin; e2 < rowEnd; ++e2)
+            {
+                const double ukj = b.value[at(e2)];
+                b.diagonal[at(b.column[at(e2)])] -=
+                    modification*ukj*(ahead - keptAtJ[at(e2 - rowBegin) + 1]);
+                ahead += ukj;
+            }
+        }
+        for (int e = rowBegin; e < rowEnd; ++e)
+        {
+            slot[at(b.column[at(e)])] = 0;
         }
     }
     return true;

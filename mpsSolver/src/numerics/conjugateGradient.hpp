@@ -64,6 +64,8 @@ private:
         std::vector<int> start, column;
         std::vector<double> value, diagonal;
         std::vector<double> original;  // MIC only: a_ii, for the pivot floor
+        std::vector<int> slot;              // factorisation's work arrays,
+        std::vector<double> rowK, keptAtJ;  // kept from one solve to the next
     };
 
     static bool factorise(const PressureMatrix& A, int first, int last, double modification,

@@ -6,6 +6,8 @@
 #include "conjugateGradient.hpp"
 #include "kernel.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -105,29 +107,12 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
         }
     };
 
-    // Row lengths first so that rows can be written in parallel.
+    // One pass over the neighbours: each thread assembles its contiguous
+    // range of rows into its own buffer and copies it into A_ once the
+    // lengths of the rows before its range are known (a row's length is
+    // only known after its neighbours are walked).
     A_.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
-    std::vector<int> rowLength(static_cast<std::size_t>(m));
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t r = 0; r < m; ++r)
-    {
-        int count = 1;
-        forCarriers(static_cast<std::size_t>(particle_[r]), [&](std::size_t j, double)
-        {
-            count += row_[j] >= 0 ? 1 : 0;
-        });
-        rowLength[static_cast<std::size_t>(r)] = count;
-    }
     int* outer = A_.outerIndexPtr();
-    outer[0] = 0;
-    for (std::ptrdiff_t r = 0; r < m; ++r)
-    {
-        outer[r + 1] = outer[r] + rowLength[static_cast<std::size_t>(r)];
-    }
-    A_.resizeNonZeros(outer[m]);
-    int* inner = A_.innerIndexPtr();
-    double* value = A_.valuePtr();
-
     b_.resize(m);
     x_.resize(m);
     touchesDirichlet_.assign(static_cast<std::size_t>(m), 0);
@@ -140,9 +125,16 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
 
     #pragma omp parallel
     {
+        const int threads = omp_get_num_threads();
+        const int thread = omp_get_thread_num();
+        #pragma omp single
+        rowBuffers_.resize(static_cast<std::size_t>(threads));
+        RowBuffer& buffer = rowBuffers_[static_cast<std::size_t>(thread)];
+        buffer.column.clear();
+        buffer.value.clear();
+        const std::ptrdiff_t rBegin = m*thread/threads, rEnd = m*(thread + 1)/threads;
         std::vector<std::pair<int, double>> entries;
-        #pragma omp for schedule(static)
-        for (std::ptrdiff_t r = 0; r < m; ++r)
+        for (std::ptrdiff_t r = rBegin; r < rEnd; ++r)
         {
             const std::size_t i = static_cast<std::size_t>(particle_[r]);
             entries.clear();
@@ -165,13 +157,12 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
             entries.emplace_back(static_cast<int>(r), c*diagonal);
             std::sort(entries.begin(), entries.end(),
                       [](const auto& a, const auto& b) { return a.first < b.first; });
-            int at = outer[r];
             for (const auto& [col, v] : entries)
             {
-                inner[at] = col;
-                value[at] = v;
-                ++at;
+                buffer.column.push_back(col);
+                buffer.value.push_back(v);
             }
+            outer[r + 1] = static_cast<int>(entries.size());
             touchesDirichlet_[static_cast<std::size_t>(r)] = touches ? 1 : 0;
 
             const double compression = std::max(0.0, nStar[i] - source.n0)/source.n0;
@@ -179,6 +170,18 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
             b_[r] = -rhs + c*known;
             x_[r] = pOld[i];
         }
+        #pragma omp barrier
+        #pragma omp single
+        {
+            outer[0] = 0;
+            for (std::ptrdiff_t r = 0; r < m; ++r)
+            {
+                outer[r + 1] += outer[r];
+            }
+            A_.resizeNonZeros(outer[m]);
+        }
+        std::copy(buffer.column.begin(), buffer.column.end(), A_.innerIndexPtr() + outer[rBegin]);
+        std::copy(buffer.value.begin(), buffer.value.end(), A_.valuePtr() + outer[rBegin]);
     }
 }
 

@@ -121,6 +121,13 @@ private:
     std::vector<std::uint8_t> closed_;    // particle -> in a closed cluster
     Matrix A_;
     Eigen::VectorXd b_, x_;
+    // assemble()'s rows, one buffer per thread, kept from one step to the next
+    struct RowBuffer
+    {
+        std::vector<int> column;
+        std::vector<double> value;
+    };
+    std::vector<RowBuffer> rowBuffers_;
     IncompleteCholesky0 incompleteCholesky_;
 };
 
