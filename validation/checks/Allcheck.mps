@@ -35,21 +35,20 @@ foamDictionary -entry functions/tankProbes/sensors/P0 \
 
 # --- at rest, 2 s: hydrostatics, noise, particle conservation, snapshots
 ./Allrun -solver mps -test -rest -prefix rest -endTime 2 > log.rest 2>&1
-# P1, 10 particles below the surface, reads 4.8 % low: known (the surface
-# particles' p = 0 lies half a spacing below the water surface; see README)
 $checks rest rest1.0.mps --fill 0.35 --box 0.8 0.5 --tail 1 --tol 0.03 \
-    --bottom P0 --noise 0.03 --known P1
+    --bottom P0 --noise 0.03
 $checks snapshot rest1.0.mps
 
-# --- at rest with mpsDict's surfacePressure halfCell: a surface particle
-# carries the weight of the half cell between its centre and the free
-# surface, which the default p = 0 leaves out (P1 above); every sensor
-# within 3 %
-half="$run/restHalfCell.mps"
-rm -rf "$half"
-cp -r rest1.0.mps "$half"
-rm -rf "$half/mps" "$half/postProcessing" "$half"/log.*
-cat > "$half/system/mpsDict" <<'EOF'
+# --- at rest with the paper's p = 0 at the surface particles (mpsDict's
+# surfacePressure zero): their centres lie half a spacing below the water
+# surface, so every pressure is rho g l0/2 short and P1, 10 particles below
+# the surface, reads 4.8 % low: known (README); the default (halfCell, above)
+# carries the weight of that half cell
+zero="$run/restZero.mps"
+rm -rf "$zero"
+cp -r rest1.0.mps "$zero"
+rm -rf "$zero/mps" "$zero/postProcessing" "$zero"/log.*
+cat > "$zero/system/mpsDict" <<'EOF'
 FoamFile
 {
     version     2.0;
@@ -57,16 +56,17 @@ FoamFile
     class       dictionary;
     object      mpsDict;
 }
-surfacePressure halfCell;
+surfacePressure zero;
 EOF
-(cd "$half" && mps > log.sloshingMPS 2>&1)
-$checks rest "$half" --fill 0.35 --box 0.8 0.5 --tail 1 --tol 0.03 \
-    --bottom P0 --noise 0.03 --what "at rest (surfacePressure halfCell)"
+(cd "$zero" && mps > log.sloshingMPS 2>&1)
+$checks rest "$zero" --fill 0.35 --box 0.8 0.5 --tail 1 --tol 0.03 \
+    --bottom P0 --noise 0.03 --known P1 --what "at rest (surfacePressure zero)"
 
 # --- at rest in 3D: a 0.2 m cube filled to 0.15 m, l0 = 10 mm (6,000 fluid
 # particles, 15 deep), 2 s, the default 3D Laplacian radius (2.1 l0); about
-# a minute on one thread. P2, 5 particles below the surface, reads 4.4 % low,
-# the same half-spacing deficit as P1 in 2D
+# a minute on one thread. P2, 5 particles below the surface, reads 3.9 %
+# high: known (with surfacePressure zero 4.4 % low, the half-spacing
+# deficit of P1 in 2D; README)
 cube="$run/rest3d.mps"
 cp -r base "$cube"
 (

@@ -71,12 +71,14 @@ struct MpsNumerics
     double surfaceThreshold = 0.80;    // n < beta1 n0: surface
     double surfaceUpperThreshold = 0.97;  // n > beta2 n0: interior
     double surfaceVectorRatio = 0.9;   // |F| > ratio |F|0: surface, eq. (10)
-    // Dirichlet value of a fluid surface particle: zero, the paper's p = 0
-    // at its centre, or halfCell, the pressure of the half cell of water
-    // between the centre and the free surface (surfaceDetection.hpp), which
-    // makes the hydrostatics exact but moves the period of the first mode
-    // by +1.3 % and the fragile slow-sway figure by 30 points
-    std::string surfacePressure = "zero";
+    // Dirichlet value of a fluid surface particle: halfCell, the pressure
+    // of the half cell of water between its centre and the free surface
+    // (surfaceDetection.hpp), so that p = 0 holds at the free surface and a
+    // sensor at depth h reads rho g h at rest; or zero, the paper's p = 0 at
+    // the particle's centre, which leaves every pressure rho g l0/2 short
+    // (5 % at 10 particles' depth) and the first-mode period 1.2 points
+    // closer to linear theory (README)
+    std::string surfacePressure = "halfCell";
     // Particle Courant number |u|max dt/l0; the step follows the smaller of
     // this and controlDict's maxCo (the VOF solver's). Above about 0.3 the
     // dam break and resonant sloshing blow up: a pair closes within a step

@@ -50,7 +50,7 @@ TEST(caseReader, readsEveryFile)
     EXPECT_EQ(c.numerics.surfaceThreshold, 0.8);
     EXPECT_EQ(c.numerics.surfaceUpperThreshold, 0.95);
     EXPECT_EQ(c.numerics.surfaceVectorRatio, 0.8);
-    EXPECT_EQ(c.numerics.surfacePressure, "halfCell");
+    EXPECT_EQ(c.numerics.surfacePressure, "zero");
     EXPECT_EQ(c.numerics.collisionDistance, 0.45);
     EXPECT_EQ(c.numerics.maxCo, 0.12);
     EXPECT_EQ(c.numerics.collisionRestitution, 0.3);
@@ -91,7 +91,7 @@ TEST(caseReader, optionalFilesAndDefaults)
     const MpsNumerics defaults = defaultNumerics(3);
     EXPECT_EQ(c.numerics.laplacianRadius, defaults.laplacianRadius);
     EXPECT_EQ(c.numerics.pressurePreconditioner, defaults.pressurePreconditioner);
-    EXPECT_EQ(c.numerics.surfacePressure, "zero");  // the paper's p = 0
+    EXPECT_EQ(c.numerics.surfacePressure, "halfCell");
     EXPECT_EQ(c.motionFunction, "");
     EXPECT_EQ(c.tank.shape, TankGeometry::Shape::rectangular);
     EXPECT_EQ(c.tank.lowerChamferWidth, 0);  // a rectangular tank has none
@@ -273,7 +273,7 @@ INSTANTIATE_TEST_SUITE_P(controlDict, caseReaderErrors, ::testing::Values(
 
 INSTANTIATE_TEST_SUITE_P(mpsDict, caseReaderErrors, ::testing::Values(
     BadCase{"system/mpsDict", "laplacianRadius       3.1;", "laplacianRadus 3.1;", "laplacianRadus", "laplacianRadus", "is not known (did you mean 'laplacianRadius'?) (known: numberDensityRadius, "},
-    BadCase{"system/mpsDict", "surfacePressure       halfCell;", "surfacePressure half;", "surfacePressure", "surfacePressure half", "halfCell"},
+    BadCase{"system/mpsDict", "surfacePressure       zero;", "surfacePressure half;", "surfacePressure", "surfacePressure half", "halfCell"},
     BadCase{"system/mpsDict", "sourceBlending        0.02;", "sourceBlending 2;", "sourceBlending", "sourceBlending 2", "must lie in [0, 1]"},
     BadCase{"system/mpsDict", "surfaceUpperThreshold 0.95;", "surfaceUpperThreshold 0.7;", "surfaceUpperThreshold", "surfaceUpperThreshold 0.7", "must lie in [0.8, 1]"},
     BadCase{"system/mpsDict", "numberDensityRadius   2.1;", "numberDensityRadius 0.5;", "numberDensityRadius", "numberDensityRadius 0.5", "must be greater than 1, got 0.5"},
