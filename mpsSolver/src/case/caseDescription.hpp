@@ -95,6 +95,12 @@ struct MpsNumerics
     double pressureTolerance = 1e-8;   // relative residual
     int pressureMaxIter = 2000;
     std::string pressurePreconditioner = "modifiedIncompleteCholesky";  // or incompleteCholesky, diagonal
+    // in l0: edge of the squares (cubes) of particles whose pressure the
+    // deflation corrects as one (deflation.hpp), widened where that would
+    // make more than PressurePoisson::maxAggregates; 0: no deflation. At
+    // 8 l0 it halves the iterations of the 2D tank at 4 mm and of the 3D
+    // membrane tank at 7.5 mm on 2 threads.
+    double pressureDeflation = 8;
 };
 
 // The numerics a case gets where its mpsDict is silent. Only the Laplacian's

@@ -329,7 +329,8 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
             "surfaceThreshold", "surfaceUpperThreshold", "surfaceVectorRatio",
             "collisionDistance", "collisionRestitution", "dummyLayers",
             "sensorRadius", "pressureTolerance", "pressureMaxIter",
-            "pressurePreconditioner", "pressureSolver", "maxCo", "surfacePressure"
+            "pressurePreconditioner", "pressureDeflation", "pressureSolver", "maxCo",
+            "surfacePressure"
         }
     );
     n.numberDensityRadius = above(d, "numberDensityRadius", n.numberDensityRadius, 1);
@@ -356,6 +357,18 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
                                                  "diagonal"};
     n.pressureTolerance = ranged(d, "pressureTolerance", n.pressureTolerance, 0, 1, true);
     n.pressureMaxIter = d.getOrDefault<int>("pressureMaxIter", n.pressureMaxIter);
+    // 0 (off) or an aggregate at least two particles across
+    const auto deflation = [](const Dictionary& dict, const std::string& key, double value)
+    {
+        const double v = dict.getOrDefault<double>(key, value);
+        if (v != 0 && !(v >= 2))
+        {
+            badValue(dict, key, "must be 0 (no deflation) or at least 2 (particle spacings), got "
+                                + text(v));
+        }
+        return v;
+    };
+    n.pressureDeflation = deflation(d, "pressureDeflation", n.pressureDeflation);
     n.pressurePreconditioner = oneOf
     (
         d, "pressurePreconditioner", n.pressurePreconditioner, preconditioners
@@ -366,8 +379,9 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
     }
     if (const Dictionary* s = d.findDict("pressureSolver"))
     {
-        checkKnownKeys(*s, {"tolerance", "maxIter", "preconditioner"});
-        for (const char* flat : {"pressureTolerance", "pressureMaxIter", "pressurePreconditioner"})
+        checkKnownKeys(*s, {"tolerance", "maxIter", "preconditioner", "deflation"});
+        for (const char* flat : {"pressureTolerance", "pressureMaxIter", "pressurePreconditioner",
+                                 "pressureDeflation"})
         {
             if (d.found(flat))
             {
@@ -381,6 +395,7 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
             badValue(*s, "maxIter", "must be at least 1");
         }
         n.pressurePreconditioner = oneOf(*s, "preconditioner", n.pressurePreconditioner, preconditioners);
+        n.pressureDeflation = deflation(*s, "deflation", n.pressureDeflation);
     }
     else if (d.found("pressureSolver"))
     {

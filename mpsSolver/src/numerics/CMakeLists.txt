@@ -10,6 +10,7 @@ add_library(mpsNumerics STATIC
     surfaceDetection.cpp
     collision.cpp
     conjugateGradient.cpp
+    deflation.cpp
     pressurePoisson.cpp
     timeStep.cpp
     solver.cpp

@@ -3,6 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "conjugateGradient.hpp"
 
+#include "deflation.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -188,7 +190,7 @@ void IncompleteCholesky0::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) co
 ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::VectorXd& b,
                                           Eigen::VectorXd& x, PressurePreconditioner preconditioner,
                                           double tolerance, int maxIterations,
-                                          IncompleteCholesky0& ic)
+                                          IncompleteCholesky0& ic, const Deflation* deflation)
 {
     ConjugateGradientReport report;
     const double bNorm = b.norm();
@@ -203,6 +205,7 @@ ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::
       ? IncompleteCholesky0::modifiedRelaxation : 0.0;
     const bool useIc = preconditioner != PressurePreconditioner::diagonal && ic.compute(A, modification);
     const Eigen::VectorXd inverseDiagonal = useIc ? Eigen::VectorXd() : Eigen::VectorXd(A.diagonal().cwiseInverse());
+    const bool deflated = deflation && deflation->active() && deflation->rows() == A.rows();
     auto precondition = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z)
     {
         if (useIc)
@@ -213,8 +216,16 @@ ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::
         {
             z = inverseDiagonal.cwiseProduct(r);
         }
+        if (deflated)
+        {
+            deflation->apply(r, z);
+        }
     };
 
+    if (deflated)
+    {
+        deflation->correctStart(A, b, x);
+    }
     Eigen::VectorXd r = b - A*x;
     const double target = tolerance*bNorm;
     double rNorm = r.norm();

@@ -30,6 +30,8 @@
 namespace mps
 {
 
+class Deflation;
+
 using PressureMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 //
@@ -88,10 +90,12 @@ enum class PressurePreconditioner { incompleteCholesky, modifiedIncompleteCholes
 // maxIterations. The incomplete Cholesky preconditioners fall back to
 // diagonal when the factor does not exist. ic is the factorisation's
 // storage, kept by the caller from one solve to the next so that a time
-// step allocates nothing new.
+// step allocates nothing new. With an active deflation (deflation.hpp) the
+// preconditioner is its two-level one over the chosen one.
 ConjugateGradientReport conjugateGradient(const PressureMatrix& A, const Eigen::VectorXd& b,
                                           Eigen::VectorXd& x, PressurePreconditioner preconditioner,
                                           double tolerance, int maxIterations,
-                                          IncompleteCholesky0& ic);
+                                          IncompleteCholesky0& ic,
+                                          const Deflation* deflation = nullptr);
 
 } // namespace mps

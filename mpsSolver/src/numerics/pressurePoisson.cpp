@@ -16,7 +16,7 @@
 namespace mps
 {
 
-PressureSolverSettings PressureSolverSettings::from(const MpsNumerics& numerics)
+PressureSolverSettings PressureSolverSettings::from(const MpsNumerics& numerics, double spacing)
 {
     PressureSolverSettings s;
     if (!(numerics.pressureTolerance > 0) || numerics.pressureMaxIter <= 0)
@@ -26,6 +26,11 @@ PressureSolverSettings PressureSolverSettings::from(const MpsNumerics& numerics)
     }
     s.tolerance = numerics.pressureTolerance;
     s.maxIterations = numerics.pressureMaxIter;
+    if (numerics.pressureDeflation < 0)
+    {
+        throw std::invalid_argument("mpsDict: pressureDeflation must not be negative");
+    }
+    s.deflationCell = numerics.pressureDeflation*spacing;
     if (numerics.pressurePreconditioner == "incompleteCholesky")
     {
         s.preconditioner = Preconditioner::incompleteCholesky;
@@ -83,6 +88,10 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
     }
     const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(particle_.size());
     const double r2max = model.radius*model.radius;
+    if (settings_.deflationCell > 0)
+    {
+        numberAggregates(particles);
+    }
 
     // Calls f(j, r_ij^2) for the fluid and wall neighbours of particle i
     // within the Laplacian's radius (the weight is left to f: counting
@@ -185,6 +194,63 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
     }
 }
 
+void PressurePoisson::numberAggregates(const Particles& particles)
+{
+    // cubes of side deflationCell (or wider, see maxAggregates) over the
+    // unknowns' bounding box, numbered in the order the unknowns reach them
+    const std::size_t m = particle_.size();
+    aggregate_.assign(m, 0);
+    aggregates_ = 0;
+    if (m == 0)
+    {
+        return;
+    }
+    double h = settings_.deflationCell;
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    const std::vector<double>* coordinate[3] = {&particles.x, &particles.y, &particles.z};
+    for (const std::int32_t i : particle_)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            const double c = (*coordinate[d])[static_cast<std::size_t>(i)];
+            lo[d] = std::min(lo[d], c);
+            hi[d] = std::max(hi[d], c);
+        }
+    }
+    for (;;)
+    {
+        long cells[3];
+        for (int d = 0; d < 3; ++d)
+        {
+            cells[d] = static_cast<long>((hi[d] - lo[d])/h) + 1;
+        }
+        aggregateOfCell_.assign(static_cast<std::size_t>(cells[0]*cells[1]*cells[2]), -1);
+        aggregates_ = 0;
+        for (std::size_t r = 0; r < m; ++r)
+        {
+            const std::size_t i = static_cast<std::size_t>(particle_[r]);
+            long cell = 0;
+            for (int d = 0; d < 3; ++d)
+            {
+                const long k = std::min(cells[d] - 1,
+                                        static_cast<long>(((*coordinate[d])[i] - lo[d])/h));
+                cell = cell*cells[d] + k;
+            }
+            int& g = aggregateOfCell_[static_cast<std::size_t>(cell)];
+            if (g < 0)
+            {
+                g = aggregates_++;
+            }
+            aggregate_[r] = g;
+        }
+        if (aggregates_ <= maxAggregates)
+        {
+            return;
+        }
+        h *= 1.1*std::cbrt(static_cast<double>(aggregates_)/maxAggregates);
+    }
+}
+
 std::size_t PressurePoisson::closeIsolatedClusters(double deltaT, const std::vector<double>& pOld)
 {
     const Eigen::Index m = A_.rows();
@@ -253,10 +319,13 @@ PressureSolveReport PressurePoisson::solve(const Particles& particles,
     const double bNorm = b_.norm();
     if (report.unknowns > 0 && bNorm > 0)
     {
+        const bool deflate = settings_.deflationCell > 0 && aggregates_ > 1
+                          && deflation_.compute(A_, aggregate_, aggregates_);
         const ConjugateGradientReport cg = conjugateGradient(A_, b_, x_, settings_.preconditioner,
                                                              settings_.tolerance,
                                                              settings_.maxIterations,
-                                                             incompleteCholesky_);
+                                                             incompleteCholesky_,
+                                                             deflate ? &deflation_ : nullptr);
         report.initialResidual = cg.initialResidual;
         report.iterations = cg.iterations;
         report.finalResidual = cg.residual;

@@ -38,6 +38,7 @@
 
 #include "caseDescription.hpp"
 #include "conjugateGradient.hpp"
+#include "deflation.hpp"
 #include "neighbourSearch.hpp"
 #include "operators.hpp"
 #include "particles.hpp"
@@ -58,11 +59,13 @@ struct PressureSolverSettings
     double tolerance = 1e-8;   // relative residual |b - A p|/|b|
     int maxIterations = 2000;
     Preconditioner preconditioner = Preconditioner::modifiedIncompleteCholesky;
+    double deflationCell = 0;  // m, edge of a deflation aggregate; 0: none
     double soundSpeed = 1500;  // m/s, of the closed-cluster compressibility
 
     // Throws std::invalid_argument on an unknown preconditioner name or a
-    // non-positive tolerance or iteration limit.
-    static PressureSolverSettings from(const MpsNumerics& numerics);
+    // non-positive tolerance or iteration limit. spacing: l0, the unit of
+    // mpsDict's pressureDeflation.
+    static PressureSolverSettings from(const MpsNumerics& numerics, double spacing);
 };
 
 struct PressureSolveReport
@@ -89,6 +92,11 @@ struct PressureSource
 class PressurePoisson
 {
 public:
+    // The deflation's coarse matrix is dense and factorised every step: its
+    // aggregates are widened until there are at most this many (a Cholesky
+    // of 1500 rows is about 30 ms).
+    static constexpr int maxAggregates = 1500;
+
     explicit PressurePoisson(const PressureSolverSettings& settings);
 
     // Solves for phi at the unknowns, warm-started from phi as given (the
@@ -113,6 +121,7 @@ private:
                   const LaplacianModel& model, const PressureSource& source,
                   const std::vector<double>& dirichlet, const std::vector<double>& pOld);
     std::size_t closeIsolatedClusters(double deltaT, const std::vector<double>& pOld);
+    void numberAggregates(const Particles& particles);
 
     PressureSolverSettings settings_;
     std::vector<std::int32_t> row_;       // particle -> unknown, -1 if none
@@ -122,6 +131,11 @@ private:
     Matrix A_;
     Eigen::VectorXd b_, x_;
     // assemble()'s rows, one buffer per thread, kept from one step to the next
+    // the deflation's aggregates: unknown -> cube of side deflationCell
+    std::vector<int> aggregate_;
+    std::vector<int> aggregateOfCell_;
+    int aggregates_ = 0;
+    Deflation deflation_;
     struct RowBuffer
     {
         std::vector<int> column;

@@ -48,7 +48,8 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     gradientModel_(GradientModel::from(reference_)),
     laplacianModel_(LaplacianModel::from(reference_)),
     timeStepControl_(TimeStepControl::from(caseDescription, reference_.lambda)),
-    pressure_(PressureSolverSettings::from(caseDescription.numerics)),
+    pressure_(PressureSolverSettings::from(caseDescription.numerics,
+                                          caseDescription.tank.particleSpacing)),
     time_(caseDescription.control.startTime),
     deltaT_(caseDescription.control.deltaT)
 {

@@ -89,7 +89,7 @@ CaseFixture::CaseFixture()
         "dummyLayers           3;\n"
         "sensorRadius          2.5;\n"
         "pressureSolver\n{\n    tolerance       1e-9;\n    maxIter         500;\n"
-        "    preconditioner  diagonal;\n}\n";
+        "    preconditioner  diagonal;\n    deflation       6;\n}\n";
     files["constant/dynamicMeshDict"] = header("dictionary", "dynamicMeshDict") +
         "dynamicFvMesh   dynamicMotionSolverFvMesh;\n"
         "motionSolver    solidBody;\n"

@@ -58,6 +58,7 @@ TEST(caseReader, readsEveryFile)
     EXPECT_EQ(c.numerics.sensorRadius, 2.5);
     EXPECT_EQ(c.numerics.pressureTolerance, 1e-9);
     EXPECT_EQ(c.numerics.pressureMaxIter, 500);
+    EXPECT_EQ(c.numerics.pressureDeflation, 6);
     EXPECT_EQ(c.numerics.pressurePreconditioner, "diagonal");
 
     ASSERT_EQ(c.probes.size(), 1u);
@@ -91,6 +92,7 @@ TEST(caseReader, optionalFilesAndDefaults)
     const MpsNumerics defaults = defaultNumerics(3);
     EXPECT_EQ(c.numerics.laplacianRadius, defaults.laplacianRadius);
     EXPECT_EQ(c.numerics.pressurePreconditioner, defaults.pressurePreconditioner);
+    EXPECT_EQ(c.numerics.pressureDeflation, defaults.pressureDeflation);
     EXPECT_EQ(c.numerics.surfacePressure, "halfCell");
     EXPECT_EQ(c.motionFunction, "");
     EXPECT_EQ(c.tank.shape, TankGeometry::Shape::rectangular);
@@ -125,14 +127,16 @@ TEST(caseReader, flatPressureKeywordsAndStaticMesh)
     CaseFixture fixture;
     fixture.edit("system/mpsDict",
                  "pressureSolver\n{\n    tolerance       1e-9;\n    maxIter         500;\n"
-                 "    preconditioner  diagonal;\n}\n",
-                 "pressureTolerance 1e-7;\npressureMaxIter 99;\npressurePreconditioner diagonal;\n");
+                 "    preconditioner  diagonal;\n    deflation       6;\n}\n",
+                 "pressureTolerance 1e-7;\npressureMaxIter 99;\npressurePreconditioner diagonal;\n"
+                 "pressureDeflation 0;\n");
     fixture.files["constant/dynamicMeshDict"] = "dynamicFvMesh staticFvMesh;\n";
     fixture.edit("system/tankDict", "particleSpacing 0.01;", "particleSpacing 0.01;\ncolumnLength 0.3;");
     const CaseDescription c = readCase(fixture.write());
     EXPECT_EQ(c.numerics.pressureTolerance, 1e-7);
     EXPECT_EQ(c.numerics.pressureMaxIter, 99);
     EXPECT_EQ(c.numerics.pressurePreconditioner, "diagonal");
+    EXPECT_EQ(c.numerics.pressureDeflation, 0);
     EXPECT_EQ(c.motionFunction, "");
     EXPECT_EQ(c.tank.columnLength, 0.3);
 }
@@ -282,6 +286,7 @@ INSTANTIATE_TEST_SUITE_P(mpsDict, caseReaderErrors, ::testing::Values(
     BadCase{"system/mpsDict", "dummyLayers           3;", "dummyLayers 2.5;", "dummyLayers", "dummyLayers 2.5", "expected an integer"},
     BadCase{"system/mpsDict", "preconditioner  diagonal;", "preconditioner  ilu;", "preconditioner", "ilu", "'ilu' is not one of: incompleteCholesky, modifiedIncompleteCholesky, diagonal"},
     BadCase{"system/mpsDict", "maxIter         500;", "maxIter 0;", "maxIter", "maxIter 0", "must be at least 1"},
+    BadCase{"system/mpsDict", "deflation       6;", "deflation       1.5;", "deflation", "deflation       1.5", "must be 0 (no deflation) or at least 2 (particle spacings), got 1.5"},
     BadCase{"system/mpsDict", "maxIter         500;", "maxIters 500;", "maxIters", "maxIters", "is not known in dictionary 'pressureSolver' (did you mean 'maxIter'?)"},
     BadCase{"system/mpsDict", "sensorRadius          2.5;", "sensorRadius 2.5;\npressureTolerance 1e-6;", "pressureTolerance", "pressureTolerance", "given both here and in pressureSolver"}
 ));

@@ -1,7 +1,9 @@
-// The pressure solve's conjugate gradient and its IC(0) preconditioner.
+// The pressure solve's conjugate gradient, its IC(0) preconditioner and
+// the deflation.
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "conjugateGradient.hpp"
+#include "deflation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -202,6 +204,97 @@ TEST(ConjugateGradient, StartsFromTheGuessAndStopsAtOnceOnTheSolution)
         A, b, zero, PressurePreconditioner::incompleteCholesky, 1e-8, 3, workspace);
     EXPECT_FALSE(none.converged);
     EXPECT_EQ(none.iterations, 3);
+}
+
+// Aggregates of side x side grid points on an nx x ny grid (row-major, as
+// laplacian2D numbers it); count is set to their number.
+std::vector<int> squareAggregates(int nx, int ny, int side, int& count)
+{
+    const int ax = (nx + side - 1)/side;
+    std::vector<int> a(static_cast<std::size_t>(nx*ny));
+    for (int j = 0; j < ny; ++j)
+    {
+        for (int i = 0; i < nx; ++i)
+        {
+            a[static_cast<std::size_t>(j*nx + i)] = (j/side)*ax + i/side;
+        }
+    }
+    count = ax*((ny + side - 1)/side);
+    return a;
+}
+
+TEST(Deflation, StartLeavesNoResidualOnTheCoarseSpace)
+{
+    // x + Z E^-1 Z^T (b - A x): Z^T (b - A x) = 0 after it, to rounding
+    const int nx = 40, ny = 30;
+    const PressureMatrix A = laplacian2D(nx, ny);
+    int count = 0;
+    const std::vector<int> aggregate = squareAggregates(nx, ny, 5, count);
+    Deflation deflation;
+    ASSERT_TRUE(deflation.compute(A, aggregate, count));
+    EXPECT_EQ(deflation.aggregates(), 48);
+    const Eigen::VectorXd b = smoothSource(A.rows(), 0.1);
+    Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.rows(), -3.0, 1.0);
+    deflation.correctStart(A, b, x);
+    const Eigen::VectorXd r = b - A*x;
+    std::vector<double> sum(static_cast<std::size_t>(count), 0.0);
+    for (Eigen::Index i = 0; i < r.size(); ++i)
+    {
+        sum[static_cast<std::size_t>(aggregate[static_cast<std::size_t>(i)])] += r[i];
+    }
+    for (const double s : sum)
+    {
+        EXPECT_LT(std::abs(s), 1e-12*b.norm());
+    }
+}
+
+TEST(Deflation, WithEveryUnknownItsOwnAggregateTheStartIsTheSolution)
+{
+    // Z = I: E = A and the coarse solve is the exact one
+    const PressureMatrix A = laplacian2D(12, 9);
+    std::vector<int> aggregate(static_cast<std::size_t>(A.rows()));
+    for (std::size_t i = 0; i < aggregate.size(); ++i)
+    {
+        aggregate[i] = static_cast<int>(i);
+    }
+    Deflation deflation;
+    ASSERT_TRUE(deflation.compute(A, aggregate, static_cast<int>(A.rows())));
+    const Eigen::VectorXd b = smoothSource(A.rows(), 0.3);
+    IncompleteCholesky0 workspace;
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const ConjugateGradientReport r = conjugateGradient(
+        A, b, x, PressurePreconditioner::modifiedIncompleteCholesky, 1e-10, 100, workspace,
+        &deflation);
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_LT((A*x - b).norm(), 1e-12*b.norm());
+}
+
+TEST(Deflation, CutsTheIterationsOfModifiedIcOnALargePoissonProblem)
+{
+    // 160 x 160 with aggregates of 8 x 8 (400): the coarse solve takes out
+    // the smooth error MIC leaves, and the more of it the more threads cut
+    // the factor (measured: 65 -> 37 iterations on one thread, 91 -> 44 on
+    // two); the solution is the same to the tolerance
+    const int n = 160;
+    const PressureMatrix A = laplacian2D(n, n);
+    const Eigen::VectorXd b = smoothSource(A.rows(), 0.01);
+    int count = 0;
+    const std::vector<int> aggregate = squareAggregates(n, n, 8, count);
+    Deflation deflation;
+    ASSERT_TRUE(deflation.compute(A, aggregate, count));
+    const Solved mic = solveFromZero(A, b, PressurePreconditioner::modifiedIncompleteCholesky, 1e-8);
+    IncompleteCholesky0 workspace;
+    Solved deflated{{}, Eigen::VectorXd::Zero(b.size())};
+    deflated.report = conjugateGradient(A, b, deflated.x,
+                                        PressurePreconditioner::modifiedIncompleteCholesky, 1e-8,
+                                        2000, workspace, &deflation);
+    ASSERT_TRUE(mic.report.converged);
+    ASSERT_TRUE(deflated.report.converged);
+    std::cout << "160 x 160 Poisson: MIC(0) " << mic.report.iterations << ", deflated MIC(0) "
+              << deflated.report.iterations << " iterations\n";
+    EXPECT_LT(deflated.report.iterations, 0.6*mic.report.iterations);
+    EXPECT_LT((A*deflated.x - b).norm(), 1e-8*b.norm()*1.0001);  // the true residual
+    EXPECT_LT((deflated.x - mic.x).norm(), 1e-5*mic.x.norm());
 }
 
 } // namespace

@@ -164,6 +164,26 @@ TEST(PressurePoisson, PreconditionersGiveTheSamePressure)
     }
 }
 
+TEST(PressurePoisson, DeflationGivesTheSamePressure)
+{
+    // aggregates of 4 x 4 particles (of the 20 x 20 column) against none
+    CaseDescription c = column();
+    c.numerics.pressureTolerance = 1e-10;
+    c.numerics.pressureDeflation = 4;
+    Solver deflated(c, generateParticles(c));
+    c.numerics.pressureDeflation = 0;
+    Solver plain(c, generateParticles(c));
+    const StepReport d = deflated.advance(1.0);
+    const StepReport p = plain.advance(1.0);
+    EXPECT_LE(d.pressureFinalResidual, 1e-10);
+    EXPECT_LT(d.pressureIterations, p.pressureIterations);
+    const double scale = c.water.rho*9.81*c.tank.fillDepth;
+    for (std::size_t i = 0; i < plain.particles().size(); ++i)
+    {
+        EXPECT_NEAR(deflated.particles().p[i], plain.particles().p[i], 1e-7*scale);
+    }
+}
+
 TEST(PressurePoisson, AFullClosedTankStaysSolvable)
 {
     // No free surface anywhere: the weak compressibility of the closed
@@ -204,10 +224,13 @@ TEST(PressurePoisson, RejectsAnUnknownPreconditioner)
 {
     MpsNumerics numerics;
     numerics.pressurePreconditioner = "multigrid";
-    EXPECT_THROW(PressureSolverSettings::from(numerics), std::invalid_argument);
+    EXPECT_THROW(PressureSolverSettings::from(numerics, 0.01), std::invalid_argument);
     numerics = MpsNumerics{};
     numerics.pressureTolerance = 0;
-    EXPECT_THROW(PressureSolverSettings::from(numerics), std::invalid_argument);
+    EXPECT_THROW(PressureSolverSettings::from(numerics, 0.01), std::invalid_argument);
+    numerics = MpsNumerics{};
+    numerics.pressureDeflation = -1;
+    EXPECT_THROW(PressureSolverSettings::from(numerics, 0.01), std::invalid_argument);
 }
 
 } // namespace
