@@ -129,6 +129,18 @@ bool IncompleteCholesky0::factorise(const PressureMatrix& A, int first, int last
             slot[at(b.column[at(e)])] = 0;
         }
     }
+    // The triangular solves read the factor once per iteration and are
+    // bound by memory: they read it in single precision (a third less to
+    // read with the column indices) and multiply by the inverse pivots.
+    // The preconditioner is then the exact inverse of a slightly different
+    // L L^T, still symmetric positive definite: the iterations converge as
+    // before, to the same tolerance.
+    b.factor.assign(b.value.begin(), b.value.end());
+    b.inversePivot.resize(b.diagonal.size());
+    for (std::size_t i = 0; i < b.diagonal.size(); ++i)
+    {
+        b.inversePivot[i] = 1.0/b.diagonal[i];
+    }
     return true;
 }
 
@@ -167,11 +179,11 @@ void IncompleteCholesky0::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) co
         // U^T y = r, column by column of U^T (row by row of U)
         for (int i = 0; i < n; ++i)
         {
-            y[i] /= b.diagonal[static_cast<std::size_t>(i)];
+            y[i] *= b.inversePivot[static_cast<std::size_t>(i)];
             const double yi = y[i];
             for (int e = b.start[at(i)]; e < b.start[at(i) + 1]; ++e)
             {
-                y[b.column[at(e)]] -= b.value[at(e)]*yi;
+                y[b.column[at(e)]] -= static_cast<double>(b.factor[at(e)])*yi;
             }
         }
         // U z = y, row by row backwards
@@ -180,9 +192,9 @@ void IncompleteCholesky0::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) co
             double s = y[i];
             for (int e = b.start[at(i)]; e < b.start[at(i) + 1]; ++e)
             {
-                s -= b.value[at(e)]*y[b.column[at(e)]];
+                s -= static_cast<double>(b.factor[at(e)])*y[b.column[at(e)]];
             }
-            y[i] = s/b.diagonal[static_cast<std::size_t>(i)];
+            y[i] = s*b.inversePivot[static_cast<std::size_t>(i)];
         }
     }
 }

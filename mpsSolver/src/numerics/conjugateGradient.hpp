@@ -66,6 +66,8 @@ private:
         std::vector<int> start, column;
         std::vector<double> value, diagonal;
         std::vector<double> original;  // MIC only: a_ii, for the pivot floor
+        std::vector<float> factor;          // value, as the solves read it
+        std::vector<double> inversePivot;   // 1/diagonal
         std::vector<int> slot;              // factorisation's work arrays,
         std::vector<double> rowK, keptAtJ;  // kept from one solve to the next
     };

@@ -187,6 +187,12 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
             {
                 outer[r + 1] += outer[r];
             }
+            // room to grow: Eigen reallocates (and the fresh pages fault in
+            // the copy below) whenever the count passes the allocation
+            if (A_.data().allocatedSize() < outer[m])
+            {
+                A_.reserve(outer[m] + outer[m]/8);
+            }
             A_.resizeNonZeros(outer[m]);
         }
         std::copy(buffer.column.begin(), buffer.column.end(), A_.innerIndexPtr() + outer[rBegin]);

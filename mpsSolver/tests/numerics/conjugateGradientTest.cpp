@@ -40,6 +40,11 @@ PressureMatrix laplacian2D(int nx, int ny, double shift = 0)
     return A;
 }
 
+// The triangular solves read the factor in single precision
+// (conjugateGradient.cpp): an exact factor is exact to about 1e-7 relative
+// times the condition number (here up to 1e3), so "exact" below is 1e-6.
+constexpr double singlePrecisionExact = 1e-6;
+
 TEST(IncompleteCholesky0, IsTheExactCholeskyOfATridiagonalMatrix)
 {
     // a tridiagonal matrix has no fill-in: IC(0) = Cholesky, M^-1 = A^-1
@@ -49,7 +54,7 @@ TEST(IncompleteCholesky0, IsTheExactCholeskyOfATridiagonalMatrix)
     Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(50, -1.0, 2.0);
     Eigen::VectorXd z;
     ic.apply(r, z);
-    EXPECT_LT((A*z - r).norm(), 1e-12*r.norm());
+    EXPECT_LT((A*z - r).norm(), singlePrecisionExact*r.norm());
 }
 
 TEST(IncompleteCholesky0, InTwoBlocksDropsOnlyTheCouplingBetweenThem)
@@ -71,10 +76,10 @@ TEST(IncompleteCholesky0, InTwoBlocksDropsOnlyTheCouplingBetweenThem)
         }
         else
         {
-            EXPECT_LT(std::abs(defect[i]), 1e-12) << i;
+            EXPECT_LT(std::abs(defect[i]), singlePrecisionExact*r.norm()) << i;
         }
     }
-    EXPECT_NEAR(defect[24], -z[25], 1e-12);  // the dropped -1 times z_25
+    EXPECT_NEAR(defect[24], -z[25], singlePrecisionExact*r.norm());  // the dropped -1 times z_25
 }
 
 TEST(IncompleteCholesky0, RefusesAMatrixThatIsNotPositiveDefinite)
@@ -96,7 +101,7 @@ TEST(IncompleteCholesky0, ModifiedKeepsTheRowSumsOfA)
     ASSERT_TRUE(ic.compute(A, 0.0, 1));
     Eigen::VectorXd z;
     mic.apply(Ae, z);
-    EXPECT_LT((z - e).lpNorm<Eigen::Infinity>(), 1e-10);
+    EXPECT_LT((z - e).lpNorm<Eigen::Infinity>(), singlePrecisionExact);
     ic.apply(Ae, z);
     EXPECT_GT((z - e).lpNorm<Eigen::Infinity>(), 0.1);
 }
