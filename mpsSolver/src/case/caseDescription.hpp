@@ -76,8 +76,7 @@ struct MpsNumerics
     // (surfaceDetection.hpp), so that p = 0 holds at the free surface and a
     // sensor at depth h reads rho g h at rest; or zero, the paper's p = 0 at
     // the particle's centre, which leaves every pressure rho g l0/2 short
-    // (5 % at 10 particles' depth) and the first-mode period 1.2 points
-    // closer to linear theory (README)
+    // (5 % at 10 particles' depth; README)
     std::string surfacePressure = "halfCell";
     // Particle Courant number |u|max dt/l0; the step follows the smaller of
     // this and controlDict's maxCo (the VOF solver's). Above about 0.3 the
@@ -94,12 +93,16 @@ struct MpsNumerics
     // pressure solve
     double pressureTolerance = 1e-8;   // relative residual
     int pressureMaxIter = 2000;
-    std::string pressurePreconditioner = "modifiedIncompleteCholesky";  // or incompleteCholesky, diagonal
+    // The local preconditioner under the deflation: diagonal (Jacobi),
+    // incompleteCholesky or modifiedIncompleteCholesky. With the deflation
+    // taking the smooth error, the diagonal is the fastest: no factorisation
+    // and no cut between threads, and only a few more iterations (the 3D
+    // membrane tank at 7.5 mm: 51 against 30 for IC(0) and 43 for MIC(0),
+    // the step 1.3 and 1.5 times as fast). Without the deflation MIC(0) is.
+    std::string pressurePreconditioner = "diagonal";
     // in l0: edge of the squares (cubes) of particles whose pressure the
     // deflation corrects as one (deflation.hpp), widened where that would
-    // make more than PressurePoisson::maxAggregates; 0: no deflation. At
-    // 8 l0 it halves the iterations of the 2D tank at 4 mm and of the 3D
-    // membrane tank at 7.5 mm on 2 threads.
+    // make more than PressurePoisson::maxAggregates; 0: no deflation.
     double pressureDeflation = 8;
 };
 

@@ -1,10 +1,10 @@
 // sloshingMPS: subdomain deflation of the pressure solve.
 //
-// The incomplete factor (conjugateGradient.hpp) couples neighbours only, and
-// with several threads not even across its row blocks: what it leaves of
-// the error is smooth and spread over the whole tank, and that is what the
-// conjugate gradient spends its iterations on (the 3D membrane tank at
-// 7.5 mm: about 80 per step). Deflation takes that part out exactly on a
+// A local preconditioner (the diagonal, or the incomplete factor of
+// conjugateGradient.hpp, which with several threads does not even couple
+// its row blocks) leaves the smooth error, spread over the whole tank, and
+// that is what the conjugate gradient spends its iterations on (the 3D
+// membrane tank at 7.5 mm: about 80 per step with MIC(0)). Deflation takes that part out exactly on a
 // coarse space. Z has one column per aggregate (a block of particles, a
 // cube of side pressureDeflation l0), 1 on the aggregate's unknowns and 0
 // elsewhere; E = Z^T A Z is the coarse matrix, Q = Z E^-1 Z^T the coarse

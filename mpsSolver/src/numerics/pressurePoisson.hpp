@@ -58,7 +58,7 @@ struct PressureSolverSettings
 
     double tolerance = 1e-8;   // relative residual |b - A p|/|b|
     int maxIterations = 2000;
-    Preconditioner preconditioner = Preconditioner::modifiedIncompleteCholesky;
+    Preconditioner preconditioner = Preconditioner::diagonal;  // as MpsNumerics
     double deflationCell = 0;  // m, edge of a deflation aggregate; 0: none
     double soundSpeed = 1500;  // m/s, of the closed-cluster compressibility
 

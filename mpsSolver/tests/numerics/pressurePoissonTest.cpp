@@ -143,17 +143,24 @@ TEST(PressurePoisson, HydrostaticPressureAfterOneStepFromRest)
 
 TEST(PressurePoisson, PreconditionersGiveTheSamePressure)
 {
+    // the default (the diagonal under the deflation) and, without the
+    // deflation, the three local preconditioners
     CaseDescription c = column();
     c.numerics.pressureTolerance = 1e-10;
-    ASSERT_EQ(c.numerics.pressurePreconditioner, "modifiedIncompleteCholesky");  // the default
-    Solver mic(c, generateParticles(c));
+    ASSERT_EQ(c.numerics.pressurePreconditioner, "diagonal");  // the default
+    ASSERT_GT(c.numerics.pressureDeflation, 0);
+    Solver deflated(c, generateParticles(c));
+    c.numerics.pressureDeflation = 0;
+    Solver diagonal(c, generateParticles(c));
     c.numerics.pressurePreconditioner = "incompleteCholesky";
     Solver ic(c, generateParticles(c));
-    c.numerics.pressurePreconditioner = "diagonal";
-    Solver diagonal(c, generateParticles(c));
-    const StepReport m = mic.advance(1.0);
-    const StepReport a = ic.advance(1.0);
+    c.numerics.pressurePreconditioner = "modifiedIncompleteCholesky";
+    Solver mic(c, generateParticles(c));
+    const StepReport d = deflated.advance(1.0);
     const StepReport b = diagonal.advance(1.0);
+    const StepReport a = ic.advance(1.0);
+    const StepReport m = mic.advance(1.0);
+    EXPECT_LT(d.pressureIterations, b.pressureIterations);
     EXPECT_LT(m.pressureIterations, b.pressureIterations);  // (MIC gains on large problems only)
     EXPECT_LT(a.pressureIterations, b.pressureIterations);
     const double scale = c.water.rho*9.81*c.tank.fillDepth;
@@ -161,6 +168,7 @@ TEST(PressurePoisson, PreconditionersGiveTheSamePressure)
     {
         EXPECT_NEAR(ic.particles().p[i], diagonal.particles().p[i], 1e-7*scale);
         EXPECT_NEAR(mic.particles().p[i], diagonal.particles().p[i], 1e-7*scale);
+        EXPECT_NEAR(deflated.particles().p[i], diagonal.particles().p[i], 1e-7*scale);
     }
 }
 
