@@ -4,9 +4,10 @@
 // conjugateGradient.hpp, which with several threads does not even couple
 // its row blocks) leaves the smooth error, spread over the whole tank, and
 // that is what the conjugate gradient spends its iterations on (the 3D
-// membrane tank at 7.5 mm: about 80 per step with MIC(0)). Deflation takes that part out exactly on a
-// coarse space. Z has one column per aggregate (a block of particles, a
-// cube of side pressureDeflation l0), 1 on the aggregate's unknowns and 0
+// membrane tank at 7.5 mm: about 80 per step with MIC(0), and more with
+// the diagonal). Deflation takes that part out exactly on a coarse
+// space. Z has one column per aggregate (a block of particles, a cube of
+// side pressureDeflation l0), 1 on the aggregate's unknowns and 0
 // elsewhere; E = Z^T A Z is the coarse matrix, Q = Z E^-1 Z^T the coarse
 // solve and P = I - A Q. The preconditioner is the two-level one called
 // A-DEF2 by Tang, Nabben, Vuik and Erlangga (J. Sci. Comput. 39, 2009),
@@ -17,8 +18,8 @@
 // coarse space, the conjugate gradient runs on A itself: its residual is
 // the true one, and a poor coarse space costs iterations, never accuracy.
 //
-// E is dense (a few hundred to a few thousand aggregates) and factorised
-// by Cholesky once per solve.
+// E is dense (a few hundred aggregates, at most
+// PressurePoisson::maxAggregates) and factorised by Cholesky once per solve.
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
