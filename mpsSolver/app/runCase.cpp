@@ -340,7 +340,7 @@ void runCase
     log.line("\nStarting time loop\n");
     while (!schedule.finished(solver.time()))
     {
-        const double limit = schedule.stepLimit(solver.time());
+        const double limit = schedule.stepLimit(solver.time(), solver.naturalDeltaT());
         const StepReport r = solver.advance(limit);
         if (!(r.deltaT > 0))
         {
@@ -350,7 +350,7 @@ void runCase
         log.pressureSolve("PCG", r.pressureInitialResidual, r.pressureFinalResidual, r.pressureIterations);
 
         sensors.write(solver.particles(), r.time, placementAt(motion.get(), r.time));
-        const bool writeTime = schedule.afterStep(r.time, r.deltaT, limit, r.step - firstStep);
+        const bool writeTime = schedule.afterStep(r.time, r.deltaT, r.step - firstStep);
         if (writeTime || schedule.finished(r.time))
         {
             log.line("Writing " + snapshots.write(solver));

@@ -83,6 +83,17 @@ struct MpsNumerics
     // dam break and resonant sloshing blow up: a pair closes within a step
     // faster than the collision model and the 1/r^2 terms can act.
     double maxCo = 0.2;
+    // Courant number for fluid free-surface particles (spray, jet tips, the
+    // surface layer), again capped by controlDict's maxCo. Their pressure
+    // is the Dirichlet value, not an unknown of eq. (8), so their speed does
+    // not enter the stiffness of the semi-implicit step that maxCo guards;
+    // they only have to be caught by the collision model and the neighbour
+    // list before they close on a particle or a wall, which half a spacing
+    // per step allows. At resonance the spray is 2-4 times as fast as the
+    // water it leaves (2D, l0 = 4 mm, at 2.4 s: 5.2 m/s against 1.5 m/s in
+    // the rest) and would otherwise set the step of the whole tank: with
+    // 0.5 the first 3 s take 3,779 steps against 4,714 (README).
+    double surfaceMaxCo = 0.5;
     // in l0: approaching pairs closer than this collide. 0.5 lets pairs in
     // a splash close to a quarter of l0, where the pressure of eq. (8)
     // reaches tens of kPa and the step collapses (the dam break at 0.04 s).

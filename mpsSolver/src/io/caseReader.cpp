@@ -330,7 +330,7 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
             "collisionDistance", "collisionRestitution", "dummyLayers",
             "sensorRadius", "pressureTolerance", "pressureMaxIter",
             "pressurePreconditioner", "pressureDeflation", "pressureSolver", "maxCo",
-            "surfacePressure"
+            "surfaceMaxCo", "surfacePressure"
         }
     );
     n.numberDensityRadius = above(d, "numberDensityRadius", n.numberDensityRadius, 1);
@@ -348,6 +348,7 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n)
     n.surfaceVectorRatio = above(d, "surfaceVectorRatio", n.surfaceVectorRatio, 0);
     n.surfacePressure = oneOf(d, "surfacePressure", n.surfacePressure, {"halfCell", "zero"});
     n.maxCo = ranged(d, "maxCo", n.maxCo, 0, 1, true);
+    n.surfaceMaxCo = ranged(d, "surfaceMaxCo", n.surfaceMaxCo, 0, 1, true);
     n.collisionDistance = ranged(d, "collisionDistance", n.collisionDistance, 0, 1, true);
     n.collisionRestitution = ranged(d, "collisionRestitution", n.collisionRestitution, 0, 1, false);
     n.dummyLayers = d.getOrDefault<int>("dummyLayers", n.dummyLayers);

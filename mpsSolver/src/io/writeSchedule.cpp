@@ -14,10 +14,6 @@ namespace
 // targets closer than this many natural steps are approached in equal steps
 constexpr double lookAhead = 2.5;
 
-// an adjustable step may shrink a little from one step to the next; equal
-// steps this much shorter than the natural one are still taken as they are
-constexpr double adjustableMargin = 0.95;
-
 } // namespace
 
 WriteSchedule::WriteSchedule(const Control& control, double startTime)
@@ -25,8 +21,7 @@ WriteSchedule::WriteSchedule(const Control& control, double startTime)
     adjustTimeStep_(control.adjustTimeStep),
     startTime_(startTime),
     endTime_(control.endTime),
-    interval_(control.writeInterval),
-    naturalStep_(control.deltaT)
+    interval_(control.writeInterval)
 {
     if (control.writeControl == "timeStep")
     {
@@ -59,7 +54,7 @@ long WriteSchedule::writeIndex(double time, double deltaT) const
     return static_cast<long>(std::floor((time - startTime_ + tolerance)/interval_));
 }
 
-double WriteSchedule::stepLimit(double time) const
+double WriteSchedule::stepLimit(double time, double naturalStep) const
 {
     double target = endTime_;
     if (mode_ == Mode::adjustableRunTime && adjustTimeStep_)
@@ -67,31 +62,21 @@ double WriteSchedule::stepLimit(double time) const
         target = std::min(target, startTime_ + static_cast<double>(lastIndex_ + 1)*interval_);
     }
     const double remaining = target - time;
-    if (!(naturalStep_ > 0) || remaining <= 0)
+    if (!(naturalStep > 0) || remaining <= 0)
     {
         return std::max(remaining, 0.0);
     }
-    if (remaining > lookAhead*naturalStep_)
+    if (remaining > lookAhead*naturalStep)
     {
         return remaining;   // far from it: the solver's own step stands
     }
-    const double step = (adjustTimeStep_ ? adjustableMargin : 1.0)*naturalStep_;
     // the tolerance keeps a remainder of exactly k steps at k steps
-    const double steps = std::max(1.0, std::ceil(remaining/step - 1e-9));
+    const double steps = std::max(1.0, std::ceil(remaining/naturalStep - 1e-9));
     return remaining/steps;
 }
 
-bool WriteSchedule::afterStep(double time, double deltaT, double limit, long stepsDone)
+bool WriteSchedule::afterStep(double time, double deltaT, long stepsDone)
 {
-    if (deltaT < limit*(1 - 1e-12))
-    {
-        naturalStep_ = deltaT;   // the solver's own choice
-    }
-    else
-    {
-        naturalStep_ = std::max(naturalStep_, deltaT);   // it might have gone further
-    }
-
     if (mode_ == Mode::timeStep)
     {
         const long every = std::max(1L, std::lround(interval_));

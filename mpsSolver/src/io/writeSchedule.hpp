@@ -7,9 +7,10 @@
 // so that each write time is hit exactly. Every run ends exactly at endTime.
 //
 // Within a few steps of such a target the remaining time is cut into equal
-// steps no longer than the solver's own recent step, so that the solver
-// takes them as they are and no sliver of a step is left (a very short
-// step would inflate the (n* - n0)/dt^2 source of the pressure equation).
+// steps no longer than the step the solver would take now, so that it takes
+// them as they are and no sliver of a step is left (a very short step
+// inflates the (n* - n0)/dt^2 source of the pressure equation: a step of
+// 7e-6 s after steps of 6.5e-4 s read 0.5 MPa at a sensor under water).
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
@@ -24,13 +25,13 @@ class WriteSchedule
 public:
     WriteSchedule(const Control& control, double startTime);
 
-    // The longest next step from time (the solver's maxStep)
-    double stepLimit(double time) const;
+    // The longest next step from time (the solver's maxStep), given the
+    // step the solver would take (Solver::naturalDeltaT)
+    double stepLimit(double time, double naturalStep) const;
 
-    // After a step of deltaT, taken with stepLimit = limit, that ended at
-    // time (stepsDone since the start): is this a write time? Call once per
-    // step, in order.
-    bool afterStep(double time, double deltaT, double limit, long stepsDone);
+    // After a step of deltaT that ended at time (stepsDone since the
+    // start): is this a write time? Call once per step, in order.
+    bool afterStep(double time, double deltaT, long stepsDone);
 
     bool finished(double time) const;
 
@@ -47,7 +48,6 @@ private:
     double endTime_;
     double interval_;
     long lastIndex_ = 0;
-    double naturalStep_;    // the last step the solver chose itself
 };
 
 } // namespace mps

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -71,9 +72,9 @@ Solver::Solver(const CaseDescription& caseDescription, Particles particles)
     {
         throw std::invalid_argument("mpsDict: surfacePressure must be halfCell or zero");
     }
-    // Twice the skin bounds the relative motion of a pair within a step.
+    // the first step's skin before it knows its dt (advance sets it then)
     const double l0 = reference_.spacing;
-    skin_ = std::clamp(2.5*timeStepControl_.maxCo, 0.2, 1.0)*l0;
+    skin_ = std::clamp(2.5*timeStepControl_.surfaceMaxCo, 0.2, 1.0)*l0;
     buildNeighbours();
     updateSurface();
     const std::size_t n = particles_.size();
@@ -233,6 +234,41 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 
 } // namespace
 
+Solver::Speeds Solver::speeds() const
+{
+    // fluid surface particles (at the last step's n*) have their own Courant
+    // limit (timeStep.hpp)
+    const Particles& p = particles_;
+    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
+    double u2 = 0, u2Surface = 0;
+    #pragma omp parallel for schedule(static) reduction(max:u2, u2Surface)
+    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        const double s2 = p.u[i]*p.u[i] + p.v[i]*p.v[i] + p.w[i]*p.w[i];
+        if (p.type[i] == ParticleType::fluid && p.surface[i])
+        {
+            u2Surface = std::max(u2Surface, s2);
+        }
+        else
+        {
+            u2 = std::max(u2, s2);
+        }
+    }
+    return Speeds{u2, u2Surface};
+}
+
+double Solver::chooseStep(const Speeds& s, double maxStep) const
+{
+    return chooseDeltaT(timeStepControl_, std::sqrt(s.u2), std::sqrt(s.u2Surface), deltaT_,
+                        maxStep);
+}
+
+double Solver::naturalDeltaT() const
+{
+    return chooseStep(speeds(), std::numeric_limits<double>::infinity());
+}
+
 StepReport Solver::advance(double maxStep)
 {
     const auto stepStart = std::chrono::steady_clock::now();
@@ -245,26 +281,25 @@ StepReport Solver::advance(double maxStep)
     diagnostics_ = StepDiagnostics{};
 
     // 1. time step, from the velocities at the start of the step
-    double u2Max = 0, uSum = 0, uFluidMax = 0;
+    const Speeds speedsAtStart = speeds();
+    const double dt = chooseStep(speedsAtStart, maxStep);
+    double uSum = 0, uFluidMax = 0;
     std::size_t nFluid = 0;
-    #pragma omp parallel for schedule(static) reduction(max:u2Max, uFluidMax) reduction(+:uSum, nFluid)
+    #pragma omp parallel for schedule(static) reduction(max:uFluidMax) reduction(+:uSum, nFluid)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
     {
         const std::size_t i = static_cast<std::size_t>(ii);
-        const double u2 = p.u[i]*p.u[i] + p.v[i]*p.v[i] + p.w[i]*p.w[i];
-        u2Max = std::max(u2Max, u2);
         uStart_.x[i] = p.u[i];
         uStart_.y[i] = p.v[i];
         uStart_.z[i] = p.w[i];
         if (p.type[i] == ParticleType::fluid)
         {
-            const double speed = std::sqrt(u2);
+            const double speed = std::sqrt(p.u[i]*p.u[i] + p.v[i]*p.v[i] + p.w[i]*p.w[i]);
             uFluidMax = std::max(uFluidMax, speed);
             uSum += speed;
             ++nFluid;
         }
     }
-    const double dt = chooseDeltaT(timeStepControl_, std::sqrt(u2Max), deltaT_, maxStep);
     warmStartFromPressure();
 
     StepReport report{};
@@ -272,7 +307,11 @@ StepReport Solver::advance(double maxStep)
     report.courantMean = nFluid > 0 ? uSum/static_cast<double>(nFluid)*dt/l0 : 0;
     report.courantMax = uFluidMax*dt/l0;
 
-    // 2. neighbours at r^n
+    // 2. neighbours at r^n, with a skin of 2.5 times the largest move the
+    // step allows, (u + |g| dt) dt: twice that bounds the relative motion of
+    // a pair, the rest is room for the viscous term and the collisions
+    const double uAll = std::sqrt(std::max(speedsAtStart.u2, speedsAtStart.u2Surface));
+    skin_ = std::clamp(2.5*(uAll + timeStepControl_.gravity*dt)*dt, 0.2*l0, l0);
     buildNeighbours();
 
     // 3. explicit viscosity: u* = u + dt nu lap u, r* = r + dt u*; gravity

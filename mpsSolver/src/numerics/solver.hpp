@@ -126,8 +126,13 @@ public:
     // The last step's dt (before the first step: the one it grows from).
     double deltaT() const { return deltaT_; }
 
-    // One time step, of at most maxStep (> 0), so that a caller can land on
-    // write times.
+    // The step advance() takes when nothing else limits it: the Courant,
+    // viscous and growth limits of timeStep.hpp at the present state (the
+    // fixed deltaT when the step is not adjustable). A caller that wants to
+    // land on a write time cuts the rest into equal steps no longer than it.
+    double naturalDeltaT() const;
+
+    // One time step of min(naturalDeltaT(), maxStep), maxStep > 0.
     StepReport advance(double maxStep);
 
     // Resume: the time and step count of a snapshot, and the dt of the step
@@ -144,6 +149,16 @@ public:
     const StepTimes& times() const { return times_; }
 
 private:
+    // Largest squared speeds at the start of a step: of fluid free-surface
+    // particles, and of all other particles
+    struct Speeds
+    {
+        double u2 = 0;
+        double u2Surface = 0;
+    };
+    Speeds speeds() const;
+    double chooseStep(const Speeds& s, double maxStep) const;
+
     void buildNeighbours();
     double largestDisplacementSinceBuild() const;
     void moveWalls(double t);

@@ -18,6 +18,9 @@ TimeStepControl TimeStepControl::from(const CaseDescription& caseDescription, do
     t.adjustTimeStep = c.adjustTimeStep;
     t.fixedDeltaT = c.deltaT;
     t.maxCo = c.adjustTimeStep ? std::min(c.maxCo, caseDescription.numerics.maxCo) : c.maxCo;
+    t.surfaceMaxCo = c.adjustTimeStep
+        ? std::max(t.maxCo, std::min(c.maxCo, caseDescription.numerics.surfaceMaxCo))
+        : t.maxCo;
     t.maxDeltaT = c.maxDeltaT > 0 ? c.maxDeltaT : 1e300;
     t.spacing = caseDescription.tank.particleSpacing;
     const vec3& g = caseDescription.gravity;
@@ -35,8 +38,22 @@ TimeStepControl TimeStepControl::from(const CaseDescription& caseDescription, do
     return t;
 }
 
-double chooseDeltaT(const TimeStepControl& control, double uMax, double previousDeltaT,
-                    double maxStep)
+namespace
+{
+
+// the positive root of |g| dt^2 + u dt - co l0 = 0, in a form that does not
+// cancel
+double courantStep(double u, double co, double spacing, double gravity)
+{
+    const double travel = co*spacing;
+    const double denominator = u + std::sqrt(u*u + 4.0*gravity*travel);
+    return denominator > 0 ? 2.0*travel/denominator : std::numeric_limits<double>::infinity();
+}
+
+} // namespace
+
+double chooseDeltaT(const TimeStepControl& control, double uMax, double uSurface,
+                    double previousDeltaT, double maxStep)
 {
     if (!(maxStep > 0))
     {
@@ -46,13 +63,11 @@ double chooseDeltaT(const TimeStepControl& control, double uMax, double previous
     {
         return std::min(control.fixedDeltaT, maxStep);
     }
-    // positive root of |g| dt^2 + uMax dt - maxCo l0 = 0, in a form that
-    // does not cancel
-    const double travel = control.maxCo*control.spacing;
-    const double discriminant = std::sqrt(uMax*uMax + 4.0*control.gravity*travel);
-    const double denominator = uMax + discriminant;
-    double dt = denominator > 0 ? 2.0*travel/denominator
-                                : std::numeric_limits<double>::infinity();
+    double dt = std::min
+    (
+        courantStep(uMax, control.maxCo, control.spacing, control.gravity),
+        courantStep(uSurface, control.surfaceMaxCo, control.spacing, control.gravity)
+    );
     dt = std::min({dt, control.maxDeltaT, control.viscousLimit, maxStep});
     if (previousDeltaT > 0)
     {

@@ -14,6 +14,7 @@ struct TimeStepControl
     double fixedDeltaT = 0;     // controlDict deltaT: the step when not adjusting,
                                 // the first step when adjusting
     double maxCo = 0.2;
+    double surfaceMaxCo = 0.2;   // never below maxCo
     double maxDeltaT = 1e300;
     double spacing = 0;         // l0
     double gravity = 9.81;      // |g|
@@ -29,9 +30,10 @@ struct TimeStepControl
 // Fixed: min(deltaT, maxStep). Adjustable: the largest dt <= maxDeltaT,
 // maxStep, the viscous limit and maxGrowth times previousDeltaT (when > 0)
 // such that a particle starting at uMax and accelerated by gravity over the
-// step moves at most maxCo l0:  (uMax + |g| dt) dt <= maxCo l0. The gravity
-// term bounds the first step of a fluid at rest.
-double chooseDeltaT(const TimeStepControl& control, double uMax, double previousDeltaT,
-                    double maxStep);
+// step moves at most maxCo l0:  (uMax + |g| dt) dt <= maxCo l0, and a fluid
+// free-surface particle starting at uSurface at most surfaceMaxCo l0. The
+// gravity term bounds the first step of a fluid at rest.
+double chooseDeltaT(const TimeStepControl& control, double uMax, double uSurface,
+                    double previousDeltaT, double maxStep);
 
 } // namespace mps

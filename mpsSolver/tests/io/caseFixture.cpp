@@ -85,6 +85,7 @@ CaseFixture::CaseFixture()
         "surfacePressure       zero;\n"
         "collisionDistance     0.45;\n"
         "maxCo                 0.12;\n"
+        "surfaceMaxCo       0.4;\n"
         "collisionRestitution  0.3;\n"
         "dummyLayers           3;\n"
         "sensorRadius          2.5;\n"

@@ -53,6 +53,7 @@ TEST(caseReader, readsEveryFile)
     EXPECT_EQ(c.numerics.surfacePressure, "zero");
     EXPECT_EQ(c.numerics.collisionDistance, 0.45);
     EXPECT_EQ(c.numerics.maxCo, 0.12);
+    EXPECT_EQ(c.numerics.surfaceMaxCo, 0.4);
     EXPECT_EQ(c.numerics.collisionRestitution, 0.3);
     EXPECT_EQ(c.numerics.dummyLayers, 3);
     EXPECT_EQ(c.numerics.sensorRadius, 2.5);
@@ -283,6 +284,8 @@ INSTANTIATE_TEST_SUITE_P(mpsDict, caseReaderErrors, ::testing::Values(
     BadCase{"system/mpsDict", "numberDensityRadius   2.1;", "numberDensityRadius 0.5;", "numberDensityRadius", "numberDensityRadius 0.5", "must be greater than 1, got 0.5"},
     BadCase{"system/mpsDict", "collisionDistance     0.45;", "collisionDistance 0;", "collisionDistance", "collisionDistance 0", "must lie in (0, 1]"},
     BadCase{"system/mpsDict", "maxCo                 0.12;", "maxCo 2;", "maxCo", "maxCo 2", "must lie in (0, 1]"},
+    BadCase{"system/mpsDict", "surfaceMaxCo       0.4;", "surfaceMaxCo -1;", "surfaceMaxCo",
+            "surfaceMaxCo -1", "must lie in (0, 1]"},
     BadCase{"system/mpsDict", "dummyLayers           3;", "dummyLayers 2.5;", "dummyLayers", "dummyLayers 2.5", "expected an integer"},
     BadCase{"system/mpsDict", "preconditioner  diagonal;", "preconditioner  ilu;", "preconditioner", "ilu", "'ilu' is not one of: incompleteCholesky, modifiedIncompleteCholesky, diagonal"},
     BadCase{"system/mpsDict", "maxIter         500;", "maxIter 0;", "maxIter", "maxIter 0", "must be at least 1"},

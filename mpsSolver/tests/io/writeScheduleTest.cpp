@@ -28,12 +28,12 @@ Trace simulate(const Control& control, double start, double wanted)
     long n = 0;
     while (!schedule.finished(t))
     {
-        const double limit = schedule.stepLimit(t);
+        const double limit = schedule.stepLimit(t, wanted);
         const double dt = std::min(wanted, limit);
         t += dt;
         ++n;
         run.steps.push_back(dt);
-        if (schedule.afterStep(t, dt, limit, n))
+        if (schedule.afterStep(t, dt, n))
         {
             run.writes.push_back(t);
         }
@@ -141,16 +141,40 @@ TEST(writeSchedule, aSolverThatShrinksItsStepLeavesNoSliver)
     bool written = false;
     for (long n = 1; !written && n < 1000; ++n)
     {
-        const double limit = schedule.stepLimit(t);
+        const double limit = schedule.stepLimit(t, wanted);
         const double dt = std::min(wanted, limit);
         t += dt;
         shortest = std::min(shortest, dt/wanted);
-        written = schedule.afterStep(t, dt, limit, n);
+        written = schedule.afterStep(t, dt, n);
         wanted = std::max(0.008, 0.92*wanted);
     }
     ASSERT_TRUE(written);
     EXPECT_NEAR(t, 0.1, 1e-14);
-    EXPECT_GT(shortest, 0.3);
+    EXPECT_GT(shortest, 0.5);
+}
+
+TEST(writeSchedule, aSuddenDropOfTheStepLeavesNoSliver)
+{
+    // steps of 0.0065 until a spray particle cuts the step by a third, one
+    // step before the write time: the rest is still taken in equal steps
+    // of at least half the step the solver wants
+    Control c = control("adjustableRunTime", 0.1, true);
+    WriteSchedule schedule(c, 0);
+    double t = 0;
+    double shortest = 1;
+    bool written = false;
+    for (long n = 1; !written && n < 1000; ++n)
+    {
+        const double wanted = 0.1 - t < 0.01 ? 0.0043 : 0.0065;
+        const double limit = schedule.stepLimit(t, wanted);
+        const double dt = std::min(wanted, limit);
+        t += dt;
+        shortest = std::min(shortest, dt/wanted);
+        written = schedule.afterStep(t, dt, n);
+    }
+    ASSERT_TRUE(written);
+    EXPECT_NEAR(t, 0.1, 1e-14);
+    EXPECT_GT(shortest, 0.5);
 }
 
 TEST(writeSchedule, rejectsUnknownControls)

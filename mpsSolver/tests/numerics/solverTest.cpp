@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mps
 {
@@ -23,18 +24,34 @@ TEST(TimeStep, CourantLimitIncludesGravityAndGrowsGently)
     t.spacing = 0.005;
     t.gravity = 9.81;
     // at rest: |g| dt^2 = Co l0
-    EXPECT_NEAR(chooseDeltaT(t, 0.0, 0.0, 1.0), std::sqrt(0.2*0.005/9.81), 1e-15);
+    EXPECT_NEAR(chooseDeltaT(t, 0.0, 0.0, 0.0, 1.0), std::sqrt(0.2*0.005/9.81), 1e-15);
     // fast flow: dt -> Co l0/u
-    EXPECT_NEAR(chooseDeltaT(t, 100.0, 0.0, 1.0), 0.2*0.005/100.0, 1e-9);
-    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 1e-4, 1.0), 1.2e-4);
-    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 0.0, 1e-5), 1e-5);
+    EXPECT_NEAR(chooseDeltaT(t, 100.0, 0.0, 0.0, 1.0), 0.2*0.005/100.0, 1e-9);
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 0.0, 1e-4, 1.0), 1.2e-4);
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 0.0, 0.0, 1e-5), 1e-5);
     t.maxDeltaT = 2e-4;
-    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 0.0, 1.0), 2e-4);
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 0.0, 0.0, 0.0, 1.0), 2e-4);
     t.adjustTimeStep = false;
     t.fixedDeltaT = 5e-4;
-    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 1e3, 0.0, 1.0), 5e-4);
-    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 1e3, 0.0, 1e-4), 1e-4);
-    EXPECT_THROW(chooseDeltaT(t, 0.0, 0.0, 0.0), std::invalid_argument);
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 1e3, 0.0, 0.0, 1.0), 5e-4);
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 1e3, 0.0, 0.0, 1e-4), 1e-4);
+    EXPECT_THROW(chooseDeltaT(t, 0.0, 0.0, 0.0, 0.0), std::invalid_argument);
+}
+
+TEST(TimeStep, SurfaceParticlesHaveTheirOwnCourantLimit)
+{
+    TimeStepControl t;
+    t.maxCo = 0.2;
+    t.surfaceMaxCo = 0.5;
+    t.spacing = 0.004;
+    t.gravity = 0;
+    // spray at 5 m/s over water at 1 m/s: the spray's 0.5 l0 per step sets dt
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 1.0, 5.0, 0.0, 1.0), 0.5*0.004/5.0);
+    // slow spray: the water's 0.2 l0 per step does
+    EXPECT_DOUBLE_EQ(chooseDeltaT(t, 1.0, 2.0, 0.0, 1.0), 0.2*0.004/1.0);
+    t.gravity = 9.81;
+    const double dt = chooseDeltaT(t, 0.0, 3.0, 0.0, 1.0);
+    EXPECT_NEAR((3.0 + 9.81*dt)*dt, 0.5*0.004, 1e-15);
 }
 
 TEST(TimeStep, TheSmallerCourantNumberOfControlDictAndMpsDictApplies)
@@ -45,8 +62,61 @@ TEST(TimeStep, TheSmallerCourantNumberOfControlDictAndMpsDictApplies)
     c.control.maxCo = 0.5;       // the VOF solver's
     c.numerics.maxCo = 0.2;      // the particle solver's
     EXPECT_EQ(TimeStepControl::from(c, 1.0).maxCo, 0.2);
+    EXPECT_EQ(TimeStepControl::from(c, 1.0).surfaceMaxCo, 0.5);
+    c.numerics.surfaceMaxCo = 0.1;    // never below maxCo
+    EXPECT_EQ(TimeStepControl::from(c, 1.0).surfaceMaxCo, 0.2);
+    c.numerics.surfaceMaxCo = 0.5;
     c.control.maxCo = 0.1;
     EXPECT_EQ(TimeStepControl::from(c, 1.0).maxCo, 0.1);
+    EXPECT_EQ(TimeStepControl::from(c, 1.0).surfaceMaxCo, 0.1);
+}
+
+TEST(Solver, TheStepFollowsSurfaceParticlesAtTheirOwnCourantNumber)
+{
+    // 2D tank at rest, l0 = 5 mm: one fluid particle given 2 m/s. At the
+    // top of the water it is a surface particle and may move 0.5 l0 per
+    // step; at the bottom it is in the PPE and 0.2 l0. Gravity enters as
+    // (u + |g| dt) dt = Co l0.
+    CaseDescription c = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.06, 0.03);
+    c.control.maxCo = 0.5;
+    c.control.maxDeltaT = 1;
+    c.control.deltaT = 1;        // the step it may grow from
+    const Particles generated = generateParticles(c);
+    std::size_t top = 0, bottom = 0;
+    double zTop = -1, zBottom = 1;
+    for (std::size_t i = 0; i < generated.size(); ++i)
+    {
+        if (generated.type[i] != ParticleType::fluid)
+        {
+            continue;
+        }
+        if (generated.z[i] > zTop)
+        {
+            zTop = generated.z[i];
+            top = i;
+        }
+        if (generated.z[i] < zBottom)
+        {
+            zBottom = generated.z[i];
+            bottom = i;
+        }
+    }
+    const auto courantStep = [](double u, double co)
+    {
+        const double travel = co*0.005;
+        return 2*travel/(u + std::sqrt(u*u + 4*9.81*travel));
+    };
+    for (const auto& [i, co] : {std::pair{top, 0.5}, std::pair{bottom, 0.2}})
+    {
+        Particles particles = generated;
+        particles.u[i] = 2.0;
+        const Solver solver(c, particles);
+        ASSERT_EQ(solver.particles().surface[i], i == top ? 1 : 0);
+        EXPECT_NEAR(solver.naturalDeltaT(), courantStep(2.0, co), 1e-15) << "Co " << co;
+    }
+    // the rest of the water alone, at rest: gravity's step at maxCo
+    const Solver atRest(c, generated);
+    EXPECT_NEAR(atRest.naturalDeltaT(), courantStep(0.0, 0.2), 1e-15);
 }
 
 TEST(Solver, ReportsStepTimeAndCourant)
