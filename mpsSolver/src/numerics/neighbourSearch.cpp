@@ -106,9 +106,9 @@ void CellList::build(const Particles& particles, double minimumCellSize)
 void CellList::cellOf(std::size_t i, int& cx, int& cy, int& cz) const
 {
     const std::int32_t c = cellOfParticle_[i];
-    cx = c % dims_[0];
-    cy = (c/dims_[0]) % dims_[1];
-    cz = c/(dims_[0]*dims_[1]);
+    cz = c % dims_[2];
+    cy = (c/dims_[2]) % dims_[1];
+    cx = c/(dims_[2]*dims_[1]);
 }
 
 void NeighbourList::build(const Particles& particles, const CellList& cells, double radius)
@@ -118,6 +118,7 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
         throw std::invalid_argument("NeighbourList: radius must be positive");
     }
     radius_ = radius;
+    order_ = cells.sorted();
     const std::size_t n = particles.size();
     const double r2max = radius*radius;
     const double* x = particles.x.data();
@@ -133,9 +134,10 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
     {
         int cx, cy, cz;
         cells.cellOf(i, cx, cy, cz);
-        for (int kz = std::max(cz - reach, 0); kz <= std::min(cz + reach, cells.cellsZ() - 1); ++kz)
+        // in ascending cell index (x-major): the row follows order()
+        for (int kx = std::max(cx - reach, 0); kx <= std::min(cx + reach, cells.cellsX() - 1); ++kx)
             for (int ky = std::max(cy - reach, 0); ky <= std::min(cy + reach, cells.cellsY() - 1); ++ky)
-                for (int kx = std::max(cx - reach, 0); kx <= std::min(cx + reach, cells.cellsX() - 1); ++kx)
+                for (int kz = std::max(cz - reach, 0); kz <= std::min(cz + reach, cells.cellsZ() - 1); ++kz)
                 {
                     const std::size_t c = cells.cellIndex(kx, ky, kz);
                     for (std::int32_t s = cells.cellBegin(c); s < cells.cellBegin(c + 1); ++s)

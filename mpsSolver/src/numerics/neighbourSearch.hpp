@@ -38,12 +38,14 @@ public:
     void cellOf(std::size_t i, int& cx, int& cy, int& cz) const;
 
     // Particles of cell (cx, cy, cz), ascending index:
-    // sorted()[cellBegin(c)] ... sorted()[cellBegin(c + 1) - 1].
+    // sorted()[cellBegin(c)] ... sorted()[cellBegin(c + 1) - 1]. Cells are
+    // numbered x-major (z fastest), so that a range of sorted() is a slab
+    // along x.
     std::size_t cellIndex(int cx, int cy, int cz) const
     {
-        return static_cast<std::size_t>(cx)
-            + static_cast<std::size_t>(dims_[0])
-                *(static_cast<std::size_t>(cy) + static_cast<std::size_t>(dims_[1])*static_cast<std::size_t>(cz));
+        return static_cast<std::size_t>(cz)
+            + static_cast<std::size_t>(dims_[2])
+                *(static_cast<std::size_t>(cy) + static_cast<std::size_t>(dims_[1])*static_cast<std::size_t>(cx));
     }
     std::int32_t cellBegin(std::size_t c) const { return cellStart_[c]; }
     const std::vector<std::int32_t>& sorted() const { return sorted_; }
@@ -66,6 +68,11 @@ public:
     // every sum over it) does not depend on the thread count.
     void build(const Particles& particles, const CellList& cells, double radius);
 
+    // The particles by cell, then index (the cells' sorted() at the build):
+    // every row lists its neighbours in this order, so unknowns numbered in
+    // it come out of a row in ascending order.
+    const std::vector<std::int32_t>& order() const { return order_; }
+
     double radius() const { return radius_; }
     std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
     std::size_t pairs() const { return indices_.size(); }
@@ -77,6 +84,7 @@ private:
     double radius_ = 0;
     std::vector<std::size_t> offsets_;
     std::vector<std::int32_t> indices_;
+    std::vector<std::int32_t> order_;
     std::vector<std::vector<std::int32_t>> threadIndices_;  // build()'s rows of threads 1, 2, ...
 };
 

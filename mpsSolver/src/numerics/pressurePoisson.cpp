@@ -65,23 +65,19 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
     const std::size_t n = particles.size();
     row_.assign(n, -1);
     closed_.assign(n, 0);
+    // Unknowns numbered in the neighbour list's order (by cell, x-major):
+    // a row's neighbours then come in ascending column order, and the
+    // preconditioner's row blocks (one per thread, conjugateGradient.hpp)
+    // are slabs of the tank along x, walls included, that cut few couplings.
     particle_.clear();
-    for (std::size_t i = 0; i < n; ++i)
+    for (const std::int32_t i : neighbours.order())
     {
-        if (inMask(pressureCarriers, particles.type[i]) && !particles.surface[i])
+        const std::size_t k = static_cast<std::size_t>(i);
+        if (inMask(pressureCarriers, particles.type[k]) && !particles.surface[k])
         {
-            particle_.push_back(static_cast<std::int32_t>(i));
+            particle_.push_back(i);
         }
     }
-    // Unknowns numbered along x: the preconditioner's row blocks (one per
-    // thread, conjugateGradient.hpp) are then slabs of the tank, walls
-    // included, and cut few couplings.
-    std::stable_sort(particle_.begin(), particle_.end(),
-                     [&](std::int32_t a, std::int32_t b)
-                     {
-                         return particles.x[static_cast<std::size_t>(a)]
-                              < particles.x[static_cast<std::size_t>(b)];
-                     });
     for (std::size_t r = 0; r < particle_.size(); ++r)
     {
         row_[static_cast<std::size_t>(particle_[r])] = static_cast<std::int32_t>(r);
@@ -163,15 +159,25 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
                     touches = touches || w > 0;
                 }
             });
-            entries.emplace_back(static_cast<int>(r), c*diagonal);
-            std::sort(entries.begin(), entries.end(),
-                      [](const auto& a, const auto& b) { return a.first < b.first; });
+            // ascending columns (order()), the diagonal in its place
+            bool diagonalWritten = false;
             for (const auto& [col, v] : entries)
             {
+                if (!diagonalWritten && col > r)
+                {
+                    buffer.column.push_back(static_cast<int>(r));
+                    buffer.value.push_back(c*diagonal);
+                    diagonalWritten = true;
+                }
                 buffer.column.push_back(col);
                 buffer.value.push_back(v);
             }
-            outer[r + 1] = static_cast<int>(entries.size());
+            if (!diagonalWritten)
+            {
+                buffer.column.push_back(static_cast<int>(r));
+                buffer.value.push_back(c*diagonal);
+            }
+            outer[r + 1] = static_cast<int>(entries.size() + 1);
             touchesDirichlet_[static_cast<std::size_t>(r)] = touches ? 1 : 0;
 
             const double compression = std::max(0.0, nStar[i] - source.n0)/source.n0;

@@ -65,6 +65,51 @@ TEST(NeighbourSearch, FindsExactlyThePairsWithinTheRadius)
     }
 }
 
+TEST(NeighbourSearch, EveryRowFollowsTheListsOrder)
+{
+    // the pressure equation numbers its unknowns in order() and relies on
+    // each row's neighbours coming in that order (ascending columns, no
+    // sort); order() is a permutation whose ranges are slabs along x
+    for (int D : {2, 3})
+    {
+        const Particles p = randomParticles(D, 1500, 11u + unsigned(D));
+        const auto nb = test::neighbourhood(p, 0.011);
+        const std::vector<std::int32_t>& order = nb.list.order();
+        ASSERT_EQ(order.size(), p.size());
+        std::vector<long> position(p.size(), -1);
+        for (std::size_t k = 0; k < order.size(); ++k)
+        {
+            ASSERT_EQ(position[static_cast<std::size_t>(order[k])], -1) << "not a permutation";
+            position[static_cast<std::size_t>(order[k])] = static_cast<long>(k);
+        }
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            for (std::size_t k = nb.list.begin(i) + 1; k < nb.list.end(i); ++k)
+            {
+                ASSERT_LT(position[static_cast<std::size_t>(nb.list.neighbour(k - 1))],
+                          position[static_cast<std::size_t>(nb.list.neighbour(k))])
+                    << D << "D, row " << i;
+            }
+        }
+        // the first half of order() lies left of the second, to a cell
+        const std::size_t half = order.size()/2;
+        double leftMax = -1, rightMin = 1;
+        for (std::size_t k = 0; k < order.size(); ++k)
+        {
+            const double x = p.x[static_cast<std::size_t>(order[k])];
+            if (k < half)
+            {
+                leftMax = std::max(leftMax, x);
+            }
+            else
+            {
+                rightMin = std::min(rightMin, x);
+            }
+        }
+        EXPECT_LT(leftMax - rightMin, nb.cells.cellSize()) << D << "D";
+    }
+}
+
 TEST(NeighbourSearch, CellsSmallerThanTheRadiusGiveTheSameListOnAnyThreadCount)
 {
     // the solver bins in cells of half the radius; a third must do as well,
