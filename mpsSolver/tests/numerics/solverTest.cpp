@@ -74,13 +74,15 @@ TEST(TimeStep, TheSmallerCourantNumberOfControlDictAndMpsDictApplies)
 TEST(Solver, TheStepFollowsSurfaceParticlesAtTheirOwnCourantNumber)
 {
     // 2D tank at rest, l0 = 5 mm: one fluid particle given 2 m/s. At the
-    // top of the water it is a surface particle and may move 0.5 l0 per
-    // step; at the bottom it is in the PPE and 0.2 l0. Gravity enters as
-    // (u + |g| dt) dt = Co l0.
+    // top of the water it is a surface particle and may move
+    // surfaceMaxCo = 0.5 l0 per step; at the bottom it is in the PPE and
+    // maxCo = 0.2 l0. Gravity enters as (u + |g| dt) dt = Co l0.
     CaseDescription c = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.06, 0.03);
     c.control.maxCo = 0.5;
     c.control.maxDeltaT = 1;
     c.control.deltaT = 1;        // the step it may grow from
+    c.numerics.maxCo = 0.2;
+    c.numerics.surfaceMaxCo = 0.5;
     const Particles generated = generateParticles(c);
     std::size_t top = 0, bottom = 0;
     double zTop = -1, zBottom = 1;
