@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 
@@ -28,38 +29,73 @@ bool Deflation::compute(const PressureMatrix& A, const std::vector<int>& aggrega
     }
     aggregate_ = aggregate;
 
-    // A Z: a row's entries summed per aggregate of their columns. A row of
-    // the Laplacian reaches a few aggregates, so a short list serves.
-    start_.assign(at(n) + 1, 0);
-    column_.clear();
-    value_.clear();
-    std::vector<std::pair<int, double>> row;
-    for (long r = 0; r < n; ++r)
+    // A Z: a row's entries summed per aggregate of their columns (a row of
+    // the Laplacian reaches a few aggregates, so a short list serves). Each
+    // thread takes a contiguous range of rows into its own buffers, which
+    // are then copied end to end.
+    start_.resize(at(n) + 1);
+    start_[0] = 0;
+    std::vector<int> threadStart;
+    #pragma omp parallel
     {
-        row.clear();
-        for (PressureMatrix::InnerIterator it(A, r); it; ++it)
+        const int nt = omp_get_num_threads();
+        const int t = omp_get_thread_num();
+        #pragma omp single
         {
-            const int g = aggregate_[at(it.col())];
-            std::size_t k = 0;
-            while (k < row.size() && row[k].first != g)
-            {
-                ++k;
-            }
-            if (k == row.size())
-            {
-                row.emplace_back(g, 0.0);
-            }
-            row[k].second += it.value();
+            threadParts_.resize(static_cast<std::size_t>(nt));
+            threadStart.assign(static_cast<std::size_t>(nt) + 1, 0);
         }
-        for (const auto& [g, v] : row)
+        ThreadPart& part = threadParts_[static_cast<std::size_t>(t)];
+        part.column.clear();
+        part.value.clear();
+        const long first = n*t/nt, last = n*(t + 1)/nt;
+        std::vector<std::pair<int, double>> row;
+        for (long r = first; r < last; ++r)
         {
-            column_.push_back(g);
-            value_.push_back(v);
+            row.clear();
+            for (PressureMatrix::InnerIterator it(A, r); it; ++it)
+            {
+                const int g = aggregate_[at(it.col())];
+                std::size_t k = 0;
+                while (k < row.size() && row[k].first != g)
+                {
+                    ++k;
+                }
+                if (k == row.size())
+                {
+                    row.emplace_back(g, 0.0);
+                }
+                row[k].second += it.value();
+            }
+            for (const auto& [g, v] : row)
+            {
+                part.column.push_back(g);
+                part.value.push_back(v);
+            }
+            start_[at(r) + 1] = static_cast<int>(part.column.size());  // made global below
         }
-        start_[at(r) + 1] = static_cast<int>(column_.size());
+        threadStart[static_cast<std::size_t>(t) + 1] = static_cast<int>(part.column.size());
+        #pragma omp barrier
+        #pragma omp single
+        {
+            for (int k = 0; k < nt; ++k)
+            {
+                threadStart[static_cast<std::size_t>(k) + 1] += threadStart[static_cast<std::size_t>(k)];
+            }
+            column_.resize(static_cast<std::size_t>(threadStart[static_cast<std::size_t>(nt)]));
+            value_.resize(column_.size());
+        }
+        const int base = threadStart[static_cast<std::size_t>(t)];
+        for (long r = first; r < last; ++r)
+        {
+            start_[at(r) + 1] += base;
+        }
+        std::copy(part.column.begin(), part.column.end(), column_.begin() + base);
+        std::copy(part.value.begin(), part.value.end(), value_.begin() + base);
     }
 
-    // E = Z^T (A Z)
+    // E = Z^T (A Z), a few entries per row: in row order, so that the
+    // sums do not depend on the thread count
     Eigen::MatrixXd E = Eigen::MatrixXd::Zero(count, count);
     for (long r = 0; r < n; ++r)
     {

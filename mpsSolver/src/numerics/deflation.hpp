@@ -60,6 +60,13 @@ private:
     // A Z by rows: row r's nonzeros per aggregate (few per row)
     std::vector<int> start_, column_;
     std::vector<double> value_;
+    // compute()'s per thread: its rows of A Z
+    struct ThreadPart
+    {
+        std::vector<int> column;
+        std::vector<double> value;
+    };
+    std::vector<ThreadPart> threadParts_;
     Eigen::LLT<Eigen::MatrixXd> coarseFactor_;
     mutable Eigen::VectorXd coarse_;
     mutable std::vector<Eigen::VectorXd> parts_;  // apply()'s, one per thread

@@ -113,14 +113,37 @@ void CellList::cellOf(std::size_t i, int& cx, int& cy, int& cz) const
 
 void NeighbourList::build(const Particles& particles, const CellList& cells, double radius)
 {
+    build(particles, cells, radius, nullptr, 0);
+}
+
+void NeighbourList::build(const Particles& particles, const CellList& cells, double radius,
+                          NeighbourList& inner, double innerRadius)
+{
+    if (!(innerRadius > 0) || innerRadius > radius || &inner == this)
+    {
+        throw std::invalid_argument("NeighbourList: the inner radius must lie in (0, radius]");
+    }
+    build(particles, cells, radius, &inner, innerRadius);
+}
+
+void NeighbourList::build(const Particles& particles, const CellList& cells, double radius,
+                          NeighbourList* inner, double innerRadius)
+{
     if (!(radius > 0))
     {
         throw std::invalid_argument("NeighbourList: radius must be positive");
     }
-    radius_ = radius;
-    order_ = cells.sorted();
     const std::size_t n = particles.size();
-    const double r2max = radius*radius;
+    NeighbourList* lists[2] = {this, inner};
+    const int nLists = inner ? 2 : 1;
+    const double r2max[2] = {radius*radius, innerRadius*innerRadius};
+    for (int l = 0; l < nLists; ++l)
+    {
+        lists[l]->radius_ = l == 0 ? radius : innerRadius;
+        lists[l]->order_ = cells.sorted();
+        lists[l]->offsets_.resize(n + 1);
+        lists[l]->offsets_[0] = 0;
+    }
     const double* x = particles.x.data();
     const double* y = particles.y.data();
     const double* z = particles.z.data();
@@ -129,66 +152,98 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
     // candidates than 3 x 3 (x 3) cells of the radius, by 30 % (40 %)
     const int reach = static_cast<int>(std::ceil(radius/cells.cellSize()*(1 - 1e-12)));
 
-    // Visits the candidates of i in a fixed order; f(j) for each neighbour.
-    auto visit = [&](std::size_t i, auto&& f)
+    // Each thread fills a contiguous range of rows into its own buffers,
+    // which are then copied end to end. About half the candidates are kept,
+    // so a branch on the distance would be mispredicted half the time:
+    // every candidate is written, and the row's end advances past the kept
+    // ones only.
+    #pragma omp parallel
     {
-        int cx, cy, cz;
-        cells.cellOf(i, cx, cy, cz);
-        // in ascending cell index (x-major): the row follows order()
-        for (int kx = std::max(cx - reach, 0); kx <= std::min(cx + reach, cells.cellsX() - 1); ++kx)
-            for (int ky = std::max(cy - reach, 0); ky <= std::min(cy + reach, cells.cellsY() - 1); ++ky)
-                for (int kz = std::max(cz - reach, 0); kz <= std::min(cz + reach, cells.cellsZ() - 1); ++kz)
+        const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        #pragma omp single
+        for (int l = 0; l < nLists; ++l)
+        {
+            lists[l]->threadIndices_.resize(nt);
+            lists[l]->threadPairs_.assign(nt + 1, 0);
+        }
+        std::vector<std::int32_t>* mine[2] = {&threadIndices_[t], inner ? &inner->threadIndices_[t] : nullptr};
+        std::size_t count[2] = {0, 0};
+        const std::size_t first = n*t/nt, last = n*(t + 1)/nt;
+        for (std::size_t i = first; i < last; ++i)
+        {
+            int cx, cy, cz;
+            cells.cellOf(i, cx, cy, cz);
+            const int kzLo = std::max(cz - reach, 0);
+            const int kzHi = std::min(cz + reach, cells.cellsZ() - 1);
+            // in ascending cell index (x-major): the row follows order();
+            // the cells along z of one (kx, ky) are one range of sorted()
+            for (int kx = std::max(cx - reach, 0); kx <= std::min(cx + reach, cells.cellsX() - 1); ++kx)
+                for (int ky = std::max(cy - reach, 0); ky <= std::min(cy + reach, cells.cellsY() - 1); ++ky)
                 {
-                    const std::size_t c = cells.cellIndex(kx, ky, kz);
-                    for (std::int32_t s = cells.cellBegin(c); s < cells.cellBegin(c + 1); ++s)
+                    const std::int32_t sBegin = cells.cellBegin(cells.cellIndex(kx, ky, kzLo));
+                    const std::int32_t sEnd = cells.cellBegin(cells.cellIndex(kx, ky, kzHi) + 1);
+                    const std::size_t candidates = static_cast<std::size_t>(sEnd - sBegin);
+                    for (int l = 0; l < nLists; ++l)
+                    {
+                        std::vector<std::int32_t>& buffer = *mine[l];
+                        if (buffer.size() < count[l] + candidates)
+                        {
+                            buffer.resize(std::max(2*buffer.size(), count[l] + candidates));
+                        }
+                    }
+                    std::int32_t* out0 = mine[0]->data();
+                    std::int32_t* out1 = inner ? mine[1]->data() : nullptr;
+                    for (std::int32_t s = sBegin; s < sEnd; ++s)
                     {
                         const std::int32_t j = sorted[s];
-                        if (static_cast<std::size_t>(j) == i)
-                        {
-                            continue;
-                        }
                         const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-                        if (dx*dx + dy*dy + dz*dz < r2max)
+                        const double r2 = dx*dx + dy*dy + dz*dz;
+                        const bool other = static_cast<std::size_t>(j) != i;
+                        out0[count[0]] = j;
+                        count[0] += static_cast<std::size_t>(other & (r2 < r2max[0]));
+                        if (out1)
                         {
-                            f(j);
+                            out1[count[1]] = j;
+                            count[1] += static_cast<std::size_t>(other & (r2 < r2max[1]));
                         }
                     }
                 }
-    };
-
-    // One pass: each thread fills its own contiguous range of rows into its
-    // own buffer, and the buffers are then copied end to end (the search
-    // itself costs far more than the copy). The first thread's buffer is
-    // the list itself, so that only the other threads' rows are held twice.
-    offsets_.assign(n + 1, 0);
-    #pragma omp parallel
-    {
-        #pragma omp single
-        threadIndices_.resize(static_cast<std::size_t>(omp_get_num_threads()));
-        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-        const std::size_t nt = threadIndices_.size();
-        const std::size_t first = n*t/nt, last = n*(t + 1)/nt;
-        std::vector<std::int32_t>& mine = t == 0 ? indices_ : threadIndices_[t];
-        mine.clear();
-        for (std::size_t i = first; i < last; ++i)
+            // the thread's running counts; made global below
+            offsets_[i + 1] = count[0];
+            if (inner)
+            {
+                inner->offsets_[i + 1] = count[1];
+            }
+        }
+        for (int l = 0; l < nLists; ++l)
         {
-            const std::size_t before = mine.size();
-            visit(i, [&](std::int32_t j) { mine.push_back(j); });
-            offsets_[i + 1] = mine.size() - before;
+            lists[l]->threadPairs_[t + 1] = count[l];
         }
         #pragma omp barrier
         #pragma omp single
+        for (int l = 0; l < nLists; ++l)
         {
-            for (std::size_t i = 0; i < n; ++i)
+            std::vector<std::size_t>& start = lists[l]->threadPairs_;
+            for (std::size_t k = 0; k < nt; ++k)
             {
-                offsets_[i + 1] += offsets_[i];
+                start[k + 1] += start[k];
             }
-            indices_.resize(offsets_[n]);  // keeps the first thread's rows
+            if (lists[l]->indices_.size() < start[nt])
+            {
+                lists[l]->indices_.resize(start[nt] + start[nt]/8);
+            }
         }
-        if (t > 0)
+        for (int l = 0; l < nLists; ++l)
         {
-            std::copy(mine.begin(), mine.end(),
-                      indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[first]));
+            NeighbourList& list = *lists[l];
+            const std::size_t base = list.threadPairs_[t];
+            for (std::size_t i = first; i < last; ++i)
+            {
+                list.offsets_[i + 1] += base;
+            }
+            std::copy(mine[l]->begin(), mine[l]->begin() + static_cast<std::ptrdiff_t>(count[l]),
+                      list.indices_.begin() + static_cast<std::ptrdiff_t>(base));
         }
     }
 }

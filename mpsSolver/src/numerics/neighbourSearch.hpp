@@ -68,6 +68,14 @@ public:
     // every sum over it) does not depend on the thread count.
     void build(const Particles& particles, const CellList& cells, double radius);
 
+    // The same, and in the same pass `inner`: the pairs closer than
+    // innerRadius (<= radius), in the same order, so that a sum over inner
+    // adds the same terms in the same order as one over this list that
+    // skips the pairs beyond innerRadius. Operators of the smaller radius
+    // walk it instead: a quarter of the pairs in 2D (2.1 against 4 l0).
+    void build(const Particles& particles, const CellList& cells, double radius,
+               NeighbourList& inner, double innerRadius);
+
     // The particles by cell, then index (the cells' sorted() at the build):
     // every row lists its neighbours in this order, so unknowns numbered in
     // it come out of a row in ascending order.
@@ -75,17 +83,21 @@ public:
 
     double radius() const { return radius_; }
     std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
-    std::size_t pairs() const { return indices_.size(); }
+    std::size_t pairs() const { return offsets_.empty() ? 0 : offsets_.back(); }
     std::size_t begin(std::size_t i) const { return offsets_[i]; }
     std::size_t end(std::size_t i) const { return offsets_[i + 1]; }
     std::int32_t neighbour(std::size_t k) const { return indices_[k]; }
 
 private:
+    void build(const Particles& particles, const CellList& cells, double radius,
+               NeighbourList* inner, double innerRadius);
+
     double radius_ = 0;
     std::vector<std::size_t> offsets_;
-    std::vector<std::int32_t> indices_;
+    std::vector<std::int32_t> indices_;  // may run past pairs(): kept between builds
     std::vector<std::int32_t> order_;
-    std::vector<std::vector<std::int32_t>> threadIndices_;  // build()'s rows of threads 1, 2, ...
+    std::vector<std::vector<std::int32_t>> threadIndices_;  // build()'s rows, per thread
+    std::vector<std::size_t> threadPairs_;                  // and their counts
 };
 
 } // namespace mps

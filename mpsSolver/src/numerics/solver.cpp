@@ -163,10 +163,23 @@ void Solver::buildNeighbours()
 {
     const double radius = std::max(reference_.numberDensityRadius, reference_.laplacianRadius) + skin_;
     cells_.build(particles_, 0.5*radius);  // see NeighbourList::build
-    neighbours_.build(particles_, cells_, radius);
+    if (reference_.numberDensityRadius < reference_.laplacianRadius)
+    {
+        neighbours_.build(particles_, cells_, radius, nearNeighbours_,
+                          reference_.numberDensityRadius + skin_);
+    }
+    else
+    {
+        neighbours_.build(particles_, cells_, radius);
+    }
     xBuilt_ = particles_.x;
     yBuilt_ = particles_.y;
     zBuilt_ = particles_.z;
+}
+
+const NeighbourList& Solver::near() const
+{
+    return reference_.numberDensityRadius < reference_.laplacianRadius ? nearNeighbours_ : neighbours_;
 }
 
 double Solver::largestDisplacementSinceBuild() const
@@ -187,8 +200,9 @@ double Solver::largestDisplacementSinceBuild() const
 
 void Solver::updateSurface()
 {
-    numberDensity(particles_, neighbours_, reference_.numberDensityRadius, particles_.numberDensity);
-    detectSurface(particles_, neighbours_, reference_,
+    const NeighbourList& near = this->near();
+    numberDensity(particles_, near, reference_.numberDensityRadius, particles_.numberDensity);
+    detectSurface(particles_, near, reference_,
                   SurfaceCriteria::from(reference_, case_.numerics),
                   particles_.numberDensity, particles_.surface);
     // Wall particles: wet (a fluid particle within the number-density
@@ -210,9 +224,9 @@ void Solver::updateSurface()
             continue;
         }
         bool wet = false;
-        for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i) && !wet; ++k)
+        for (std::size_t k = near.begin(i); k < near.end(i) && !wet; ++k)
         {
-            const std::size_t j = static_cast<std::size_t>(neighbours_.neighbour(k));
+            const std::size_t j = static_cast<std::size_t>(near.neighbour(k));
             if (p.type[j] != ParticleType::fluid)
             {
                 continue;
@@ -342,7 +356,7 @@ StepReport Solver::advance(double maxStep)
     // 4. collisions
     const CollisionModel collision{case_.numerics.collisionDistance*l0,
                                    case_.numerics.collisionRestitution};
-    diagnostics_.collisions = collide(p, neighbours_, collision, dt);
+    diagnostics_.collisions = collide(p, near(), collision, dt);
 
     // the list must still hold every pair within the largest radius
     if (2.0*largestDisplacementSinceBuild() > skin_)
@@ -365,7 +379,7 @@ StepReport Solver::advance(double maxStep)
     // 6. pressure, as p = q + h.r: eq. (8) for q, Dirichlet q = p_s - h.r,
     // p_s the surface pressure of a fluid surface particle (0 for the paper's
     // surfacePressure zero, and for dry walls)
-    velocityDivergence(p, neighbours_, gradientModel_, pressureCarriers, allTypes, divergence_);
+    velocityDivergence(p, near(), gradientModel_, pressureCarriers, allTypes, divergence_);
     const bool halfCell = case_.numerics.surfacePressure == "halfCell";
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < size; ++ii)
@@ -373,7 +387,7 @@ StepReport Solver::advance(double maxStep)
         const std::size_t i = static_cast<std::size_t>(ii);
         const bool fluidSurface = p.surface[i] && p.type[i] == ParticleType::fluid;
         const double pSurface = halfCell && fluidSurface
-            ? surfacePressure(p, neighbours_, gradientModel_, i, rho, l0, g)
+            ? surfacePressure(p, near(), gradientModel_, i, rho, l0, g)
             : 0.0;
         dirichlet_[i] = pSurface - hydrostatic(i);
     }
@@ -413,7 +427,7 @@ StepReport Solver::advance(double maxStep)
         const bool suction = p.p[i] < 0 && !pressure_.closed(i);
         gradientPressure_[i] = suction ? -hydrostatic(i) : dynamicPressure_[i];
     }
-    pressureGradient(p, neighbours_, gradientModel_, gradientPressure_, fluidOnly,
+    pressureGradient(p, near(), gradientModel_, gradientPressure_, fluidOnly,
                      gradientSource_, &p.surface, work_);
     const double n0 = reference_.n0;
     const double factor = dt/rho;

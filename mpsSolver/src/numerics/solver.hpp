@@ -183,7 +183,11 @@ private:
     double skin_ = 0;
 
     CellList cells_;
-    NeighbourList neighbours_;
+    NeighbourList neighbours_;      // at the larger of the two radii, plus the skin
+    NeighbourList nearNeighbours_;  // at the number-density radius, where it is the smaller
+    // The list of the number-density radius: number density, gradient,
+    // divergence, surface detection, collisions.
+    const NeighbourList& near() const;
     std::vector<double> xBuilt_, yBuilt_, zBuilt_;
     VectorField work_;
     std::vector<double> divergence_;

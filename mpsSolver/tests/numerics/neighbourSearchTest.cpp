@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <utility>
 
 namespace mps
@@ -151,6 +152,59 @@ TEST(NeighbourSearch, CellsSmallerThanTheRadiusGiveTheSameListOnAnyThreadCount)
                 ASSERT_EQ(mine, theirs) << D << "D, cells " << fraction << ", particle " << i;
             }
         }
+    }
+}
+
+TEST(NeighbourSearch, TheInnerListIsTheOuterOneCutAtItsRadiusInTheSameOrder)
+{
+    // the 2D solver walks a list at 2.1 l0 for the gradient and one at
+    // 4 l0 for the Laplacian, built in one pass; a sum over the inner list
+    // must add the outer list's terms within the inner radius, in its
+    // order, on any thread count, and the inner list must hold exactly the
+    // pairs closer than its radius
+    const int threadsBefore = omp_get_max_threads();
+    for (int D : {2, 3})
+    {
+        const Particles p = randomParticles(D, 1500, 23u + unsigned(D));
+        const double outerRadius = 0.02, innerRadius = 0.011;
+        CellList cells;
+        cells.build(p, 0.5*outerRadius);
+        for (int threads = 1; threads <= 3; ++threads)
+        {
+            omp_set_num_threads(threads);
+            NeighbourList outer, inner;
+            outer.build(p, cells, outerRadius, inner, innerRadius);
+            EXPECT_DOUBLE_EQ(inner.radius(), innerRadius);
+            EXPECT_EQ(inner.order(), outer.order());
+            std::set<std::pair<int, int>> found;
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                std::vector<int> cut, row;
+                for (std::size_t k = outer.begin(i); k < outer.end(i); ++k)
+                {
+                    const std::size_t j = std::size_t(outer.neighbour(k));
+                    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+                    if (dx*dx + dy*dy + dz*dz < innerRadius*innerRadius)
+                    {
+                        cut.push_back(int(j));
+                    }
+                }
+                for (std::size_t k = inner.begin(i); k < inner.end(i); ++k)
+                {
+                    row.push_back(inner.neighbour(k));
+                    found.insert({int(i), inner.neighbour(k)});
+                }
+                ASSERT_EQ(row, cut) << D << "D, " << threads << " threads, particle " << i;
+            }
+            EXPECT_EQ(found, bruteForcePairs(p, innerRadius)) << D << "D";
+            EXPECT_EQ(outer.pairs(), bruteForcePairs(p, outerRadius).size()) << D << "D";
+        }
+        omp_set_num_threads(threadsBefore);
+        NeighbourList outer, inner;
+        EXPECT_THROW(outer.build(p, cells, outerRadius, inner, 1.5*outerRadius),
+                     std::invalid_argument);
+        EXPECT_THROW(outer.build(p, cells, outerRadius, outer, innerRadius),
+                     std::invalid_argument);
     }
 }
 
