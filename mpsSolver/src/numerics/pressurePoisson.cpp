@@ -135,23 +135,43 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
         #pragma omp single
         rowBuffers_.resize(static_cast<std::size_t>(threads));
         RowBuffer& buffer = rowBuffers_[static_cast<std::size_t>(thread)];
-        buffer.column.clear();
-        buffer.value.clear();
+        buffer.size = 0;
         const std::ptrdiff_t rBegin = m*thread/threads, rEnd = m*(thread + 1)/threads;
-        std::vector<std::pair<int, double>> entries;
         for (std::ptrdiff_t r = rBegin; r < rEnd; ++r)
         {
             const std::size_t i = static_cast<std::size_t>(particle_[r]);
-            entries.clear();
+            // room for every neighbour and the diagonal
+            const std::size_t room = buffer.size + (neighbours.end(i) - neighbours.begin(i)) + 1;
+            if (buffer.column.size() < room)
+            {
+                buffer.column.resize(std::max(room, 2*buffer.column.size()));
+                buffer.value.resize(buffer.column.size());
+            }
+            int* column = buffer.column.data();
+            double* value = buffer.value.data();
+            const std::size_t rowStart = buffer.size;
+            std::size_t k = rowStart;
+            std::size_t diagonalAt = 0;
+            bool diagonalPlaced = false;
             double diagonal = 0, known = 0;
             bool touches = false;
             forCarriers(i, [&](std::size_t j, double r2)
             {
                 const double w = kernelWeight(std::sqrt(r2), model.radius);
                 diagonal += w;
-                if (row_[j] >= 0)
+                const int col = row_[j];
+                if (col >= 0)
                 {
-                    entries.emplace_back(row_[j], -c*w);
+                    // ascending columns (order()): the diagonal goes before
+                    // the first one past it, its value once it is summed
+                    if (!diagonalPlaced && col > r)
+                    {
+                        diagonalAt = k++;
+                        diagonalPlaced = true;
+                    }
+                    column[k] = col;
+                    value[k] = -c*w;
+                    ++k;
                 }
                 else
                 {
@@ -159,25 +179,14 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
                     touches = touches || w > 0;
                 }
             });
-            // ascending columns (order()), the diagonal in its place
-            bool diagonalWritten = false;
-            for (const auto& [col, v] : entries)
+            if (!diagonalPlaced)
             {
-                if (!diagonalWritten && col > r)
-                {
-                    buffer.column.push_back(static_cast<int>(r));
-                    buffer.value.push_back(c*diagonal);
-                    diagonalWritten = true;
-                }
-                buffer.column.push_back(col);
-                buffer.value.push_back(v);
+                diagonalAt = k++;
             }
-            if (!diagonalWritten)
-            {
-                buffer.column.push_back(static_cast<int>(r));
-                buffer.value.push_back(c*diagonal);
-            }
-            outer[r + 1] = static_cast<int>(entries.size() + 1);
+            column[diagonalAt] = static_cast<int>(r);
+            value[diagonalAt] = c*diagonal;
+            buffer.size = k;
+            outer[r + 1] = static_cast<int>(k - rowStart);
             touchesDirichlet_[static_cast<std::size_t>(r)] = touches ? 1 : 0;
 
             const double compression = std::max(0.0, nStar[i] - source.n0)/source.n0;
@@ -201,8 +210,9 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
             }
             A_.resizeNonZeros(outer[m]);
         }
-        std::copy(buffer.column.begin(), buffer.column.end(), A_.innerIndexPtr() + outer[rBegin]);
-        std::copy(buffer.value.begin(), buffer.value.end(), A_.valuePtr() + outer[rBegin]);
+        const std::ptrdiff_t filled = static_cast<std::ptrdiff_t>(buffer.size);
+        std::copy(buffer.column.begin(), buffer.column.begin() + filled, A_.innerIndexPtr() + outer[rBegin]);
+        std::copy(buffer.value.begin(), buffer.value.begin() + filled, A_.valuePtr() + outer[rBegin]);
     }
 }
 
@@ -266,30 +276,63 @@ void PressurePoisson::numberAggregates(const Particles& particles)
 std::size_t PressurePoisson::closeIsolatedClusters(double deltaT, const std::vector<double>& pOld)
 {
     const Eigen::Index m = A_.rows();
-    // Breadth-first search from the rows next to a Dirichlet particle.
-    std::vector<std::uint8_t> reached(touchesDirichlet_);
-    std::vector<int> queue;
-    queue.reserve(static_cast<std::size_t>(m));
+    // Breadth-first search from the rows next to a Dirichlet particle, a
+    // level at a time: the threads share out a level and each collects what
+    // it reaches into its own part of the next. Two threads may both take a
+    // row that neither had seen; it is then walked twice, which costs a
+    // little and changes nothing.
+    std::vector<std::uint8_t>& reached = reached_;
+    reached.assign(touchesDirichlet_.begin(), touchesDirichlet_.end());
+    frontier_.clear();
     for (Eigen::Index r = 0; r < m; ++r)
     {
         if (reached[static_cast<std::size_t>(r)])
         {
-            queue.push_back(static_cast<int>(r));
+            frontier_.push_back(static_cast<int>(r));
         }
     }
-    for (std::size_t q = 0; q < queue.size(); ++q)
+    long unreached = 0;
+    #pragma omp parallel reduction(+:unreached)
     {
-        for (Matrix::InnerIterator it(A_, queue[q]); it; ++it)
+        #pragma omp single
+        frontierParts_.resize(static_cast<std::size_t>(omp_get_num_threads()));
+        std::vector<int>& next = frontierParts_[static_cast<std::size_t>(omp_get_thread_num())];
+        while (!frontier_.empty())
         {
-            const int col = static_cast<int>(it.col());
-            if (!reached[static_cast<std::size_t>(col)])
+            next.clear();
+            #pragma omp for schedule(static)
+            for (std::size_t q = 0; q < frontier_.size(); ++q)
             {
-                reached[static_cast<std::size_t>(col)] = 1;
-                queue.push_back(col);
+                for (Matrix::InnerIterator it(A_, frontier_[q]); it; ++it)
+                {
+                    const std::size_t col = static_cast<std::size_t>(it.col());
+                    std::uint8_t seen;
+                    #pragma omp atomic read
+                    seen = reached[col];
+                    if (!seen)
+                    {
+                        #pragma omp atomic write
+                        reached[col] = 1;
+                        next.push_back(static_cast<int>(col));
+                    }
+                }
+            }
+            #pragma omp single
+            {
+                frontier_.clear();
+                for (const std::vector<int>& part : frontierParts_)
+                {
+                    frontier_.insert(frontier_.end(), part.begin(), part.end());
+                }
             }
         }
+        #pragma omp for schedule(static)
+        for (Eigen::Index r = 0; r < m; ++r)
+        {
+            unreached += reached[static_cast<std::size_t>(r)] ? 0 : 1;
+        }
     }
-    if (queue.size() == static_cast<std::size_t>(m))
+    if (unreached == 0)
     {
         return 0;
     }

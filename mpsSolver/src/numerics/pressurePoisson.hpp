@@ -130,18 +130,25 @@ private:
     std::vector<std::uint8_t> closed_;    // particle -> in a closed cluster
     Matrix A_;
     Eigen::VectorXd b_, x_;
-    // assemble()'s rows, one buffer per thread, kept from one step to the next
     // the deflation's aggregates: unknown -> cube of side deflationCell
     std::vector<int> aggregate_;
     std::vector<int> aggregateOfCell_;
     int aggregates_ = 0;
     Deflation deflation_;
+    // assemble()'s rows, one buffer per thread, kept from one step to the
+    // next; a buffer may be longer than what it holds
     struct RowBuffer
     {
         std::vector<int> column;
         std::vector<double> value;
+        std::size_t size = 0;
     };
     std::vector<RowBuffer> rowBuffers_;
+    // closeIsolatedClusters()'s search: rows reached, the level it walks and
+    // the next level's rows, per thread
+    std::vector<std::uint8_t> reached_;
+    std::vector<int> frontier_;
+    std::vector<std::vector<int>> frontierParts_;
     IncompleteCholesky0 incompleteCholesky_;
 };
 

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <algorithm>
 #include <random>
@@ -226,6 +228,44 @@ TEST(PressurePoisson, AFullClosedTankStaysSolvable)
     }
     const double rhoG = c.water.rho*9.81;
     EXPECT_NEAR(bottom/nBottom - top/nTop, rhoG*0.045, 0.1*rhoG*0.045);
+}
+
+TEST(PressurePoisson, OnlyTheClusterWithoutAFreeSurfaceIsClosed)
+{
+    // a half-full open tank and a full closed one moved 0.15 m to its
+    // right (beyond every radius): the search from the free surface reaches
+    // every unknown of the first and none of the second, on any thread
+    // count
+    const CaseDescription open = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.05, 0.025);
+    const CaseDescription closed = test::rectangularTank(2, 0.005, 0.05, 0.05, 0.05, 0.05);
+    const auto closedAfterOneStep = [](const CaseDescription& c, const Particles& p)
+    {
+        CaseDescription fixed = c;
+        fixed.control.adjustTimeStep = false;
+        fixed.control.deltaT = 1e-3;
+        Solver solver(fixed, p);
+        solver.advance(1.0);
+        return solver.diagnostics().pressure.closedUnknowns;
+    };
+    const Particles openParticles = generateParticles(open);
+    const Particles closedParticles = generateParticles(closed);
+    const std::size_t closedAlone = closedAfterOneStep(closed, closedParticles);
+    ASSERT_GT(closedAlone, 100u);
+    EXPECT_EQ(closedAfterOneStep(open, openParticles), 0u);
+
+    Particles both = openParticles;
+    for (std::size_t i = 0; i < closedParticles.size(); ++i)
+    {
+        both.add(closedParticles.type[i], closedParticles.x[i] + 0.15, closedParticles.y[i],
+                 closedParticles.z[i]);
+    }
+    const int threadsBefore = omp_get_max_threads();
+    for (int threads = 1; threads <= 3; ++threads)
+    {
+        omp_set_num_threads(threads);
+        EXPECT_EQ(closedAfterOneStep(open, both), closedAlone) << threads << " threads";
+    }
+    omp_set_num_threads(threadsBefore);
 }
 
 TEST(PressurePoisson, RejectsAnUnknownPreconditioner)
