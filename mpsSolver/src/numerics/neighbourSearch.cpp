@@ -167,7 +167,13 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
             lists[l]->threadIndices_.resize(nt);
             lists[l]->threadPairs_.assign(nt + 1, 0);
         }
-        std::vector<std::int32_t>* mine[2] = {&threadIndices_[t], inner ? &inner->threadIndices_[t] : nullptr};
+        // the first thread's buffer is the list itself, so that only the
+        // other threads' rows are held twice
+        std::vector<std::int32_t>* mine[2] = {nullptr, nullptr};
+        for (int l = 0; l < nLists; ++l)
+        {
+            mine[l] = t == 0 ? &lists[l]->indices_ : &lists[l]->threadIndices_[t];
+        }
         std::size_t count[2] = {0, 0};
         const std::size_t first = n*t/nt, last = n*(t + 1)/nt;
         for (std::size_t i = first; i < last; ++i)
@@ -189,7 +195,7 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
                         std::vector<std::int32_t>& buffer = *mine[l];
                         if (buffer.size() < count[l] + candidates)
                         {
-                            buffer.resize(std::max(2*buffer.size(), count[l] + candidates));
+                            buffer.resize(count[l] + candidates);  // capacity grows geometrically
                         }
                     }
                     std::int32_t* out0 = mine[0]->data();
@@ -231,7 +237,7 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
             }
             if (lists[l]->indices_.size() < start[nt])
             {
-                lists[l]->indices_.resize(start[nt] + start[nt]/8);
+                lists[l]->indices_.resize(start[nt]);  // keeps the first thread's rows
             }
         }
         for (int l = 0; l < nLists; ++l)
@@ -242,8 +248,11 @@ void NeighbourList::build(const Particles& particles, const CellList& cells, dou
             {
                 list.offsets_[i + 1] += base;
             }
-            std::copy(mine[l]->begin(), mine[l]->begin() + static_cast<std::ptrdiff_t>(count[l]),
-                      list.indices_.begin() + static_cast<std::ptrdiff_t>(base));
+            if (t > 0)
+            {
+                std::copy(mine[l]->begin(), mine[l]->begin() + static_cast<std::ptrdiff_t>(count[l]),
+                          list.indices_.begin() + static_cast<std::ptrdiff_t>(base));
+            }
         }
     }
 }

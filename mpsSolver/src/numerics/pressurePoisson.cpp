@@ -144,7 +144,7 @@ void PressurePoisson::assemble(const Particles& particles, const NeighbourList& 
             const std::size_t room = buffer.size + (neighbours.end(i) - neighbours.begin(i)) + 1;
             if (buffer.column.size() < room)
             {
-                buffer.column.resize(std::max(room, 2*buffer.column.size()));
+                buffer.column.resize(room);  // the vector grows its capacity geometrically
                 buffer.value.resize(buffer.column.size());
             }
             int* column = buffer.column.data();
