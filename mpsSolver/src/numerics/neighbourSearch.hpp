@@ -4,9 +4,10 @@
 // particle store itself is never reordered), and a neighbour list in
 // compressed rows (CSR) holds, for each particle, every other particle
 // closer than the search radius. The list is built once per time step and
-// shared by every operator of that step; operators recompute distances from
-// the current positions, so a list built with a skin stays valid while no
-// particle has moved more than half the skin.
+// shared by every operator of that step (in 2D with a second one at the
+// smaller number-density radius, from the same pass); operators recompute
+// distances from the current positions, so a list built with a skin stays
+// valid while no particle has moved more than half the skin.
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
