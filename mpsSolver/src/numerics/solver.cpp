@@ -163,7 +163,7 @@ void Solver::buildNeighbours()
 {
     const double radius = std::max(reference_.numberDensityRadius, reference_.laplacianRadius) + skin_;
     cells_.build(particles_, 0.5*radius);  // see NeighbourList::build
-    if (reference_.numberDensityRadius < reference_.laplacianRadius)
+    if (separateNearList())
     {
         neighbours_.build(particles_, cells_, radius, nearNeighbours_,
                           reference_.numberDensityRadius + skin_);
@@ -175,11 +175,6 @@ void Solver::buildNeighbours()
     xBuilt_ = particles_.x;
     yBuilt_ = particles_.y;
     zBuilt_ = particles_.z;
-}
-
-const NeighbourList& Solver::near() const
-{
-    return reference_.numberDensityRadius < reference_.laplacianRadius ? nearNeighbours_ : neighbours_;
 }
 
 double Solver::largestDisplacementSinceBuild() const

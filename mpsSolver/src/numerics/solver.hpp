@@ -160,6 +160,18 @@ private:
     double chooseStep(const Speeds& s, double maxStep) const;
 
     void buildNeighbours();
+    // Whether the number-density radius is the smaller one (2D), so that
+    // nearNeighbours_ is built and used
+    bool separateNearList() const
+    {
+        return reference_.numberDensityRadius < reference_.laplacianRadius;
+    }
+    // The list of the number-density radius: number density, gradient,
+    // divergence, surface detection, collisions.
+    const NeighbourList& near() const
+    {
+        return separateNearList() ? nearNeighbours_ : neighbours_;
+    }
     double largestDisplacementSinceBuild() const;
     void moveWalls(double t);
     void updateSurface();
@@ -185,9 +197,6 @@ private:
     CellList cells_;
     NeighbourList neighbours_;      // at the larger of the two radii, plus the skin
     NeighbourList nearNeighbours_;  // at the number-density radius, where it is the smaller
-    // The list of the number-density radius: number density, gradient,
-    // divergence, surface detection, collisions.
-    const NeighbourList& near() const;
     std::vector<double> xBuilt_, yBuilt_, zBuilt_;
     VectorField work_;
     std::vector<double> divergence_;
