@@ -14,6 +14,11 @@ script counts the lines). Sensor files are read with validation/sloshpost.
     vofChecks.py startup CASE --height H [--until 0.05]
     vofChecks.py rotating MOVING FIXED --nx NX --nz NZ --box LX LZ
                  --centre CX CZ --amplitude DEG --frequency F [--tol 1e-3]
+    vofChecks.py impacts REFERENCE CASE --sensor S --period T --cycles 2 3
+                 [--tol 0.1] [--label L]
+    vofChecks.py rigidStart CASE --omega WX WY WZ
+                 (writes 0/U = -Omega x C from 0/C: a fluid at rest in the
+                 lab seen from a tank turning about the origin)
 """
 
 import argparse
@@ -269,6 +274,49 @@ def check_rotating(a):
                f"max difference {1000 * dm:.4f} mm/s < {1000 * a.tol:.1f} mm/s")
 
 
+def cycle_peaks(series, name, period, cycles):
+    """Largest value of sensor name in each cycle k: [(k-1) T, k T)."""
+    p = series.values[:, series.names.index(name)]
+    peaks = []
+    for k in cycles:
+        m = (series.times >= (k - 1) * period) & (series.times < k * period)
+        if not m.any():
+            raise ValueError(f"no samples in cycle {k} ({(k - 1) * period:.3f}"
+                             f" to {k * period:.3f} s)")
+        i = np.flatnonzero(m)[np.argmax(p[m])]
+        peaks.append((series.times[i], p[i]))
+    return peaks
+
+
+def check_impacts(a):
+    ref = read_function_object(a.reference, "tankProbes", "p")
+    run = read_function_object(a.case, "tankProbes", "p")
+    for k, (tr, pr), (tc, pc) in zip(a.cycles, cycle_peaks(ref, a.sensor, a.period, a.cycles),
+                                     cycle_peaks(run, a.sensor, a.period, a.cycles)):
+        d = (pc - pr) / pr
+        report(abs(d) < a.tol, f"{a.label}: {a.sensor} impact peak of cycle {k}",
+               f"{pc:.1f} Pa at {tc:.3f} s vs {pr:.1f} Pa at {tr:.3f} s,"
+               f" {100 * d:+.1f} % (|d| < {100 * a.tol:.0f} %)")
+
+
+def write_rigid_start(a):
+    """0/U of an ascii case: u = -Omega x C at the cell centres 0/C."""
+    C = read_internal_field(os.path.join(a.case, "0", "C"))
+    n = len(C)
+    U = -np.cross(np.array(a.omega), C)
+    path = os.path.join(a.case, "0", "U")
+    with open(path) as f:
+        text = f.read()
+    field = "internalField nonuniform List<vector> %d\n(\n%s\n);" % (
+        n, "\n".join("(%.15g %.15g %.15g)" % tuple(u) for u in U))
+    text, count = re.subn(r"internalField\s+uniform\s+\([^)]*\)\s*;", field, text)
+    if count != 1:
+        raise ValueError(path + ": no uniform internalField to replace")
+    with open(path, "w") as f:
+        f.write(text)
+    print(f"rigidStart: wrote {path} ({n} cells, Omega {a.omega})")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -325,6 +373,21 @@ def main():
     o.add_argument("--frequency", type=float, required=True, help="Hz")
     o.add_argument("--tol", type=float, default=1e-3)
     o.set_defaults(func=check_rotating)
+
+    i = sub.add_parser("impacts")
+    i.add_argument("reference")
+    i.add_argument("case")
+    i.add_argument("--sensor", required=True)
+    i.add_argument("--period", type=float, required=True)
+    i.add_argument("--cycles", type=int, nargs="+", required=True)
+    i.add_argument("--tol", type=float, default=0.1)
+    i.add_argument("--label", default="impacts")
+    i.set_defaults(func=check_impacts)
+
+    r0 = sub.add_parser("rigidStart")
+    r0.add_argument("case")
+    r0.add_argument("--omega", type=float, nargs=3, required=True)
+    r0.set_defaults(func=write_rigid_start)
 
     args = p.parse_args()
     try:

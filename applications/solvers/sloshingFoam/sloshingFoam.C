@@ -190,7 +190,7 @@ int main(int argc, char *argv[])
             {
                 #include "pEqn.H"
 
-                if (frame.velocityFromFlux(mesh))
+                if (frame.velocityFromFlux())
                 {
                     #include "UfromFlux.H"
                 }

@@ -27,6 +27,18 @@ Usage
         these tank-frame points at each selected time, one line each:
         "point (x0 y0 z0) -> (x y z)", with 15 significant digits
 
+      - \par -accelerationTable \<file\>
+        Instead of checking the mesh, write the law as the table of a static
+        mesh in the tank frame for OpenFOAM's tabulatedAccelerationSource
+        (file format of tabulated6DoFAcceleration): at each time
+        (t ((a) (Omega) (dOmega/dt))), all in tank axes, with
+        a = g0 - R^T (g0 - a_c): the source sets g = g0 - a, so the
+        apparent gravity is the lab gravity g0 (constant/g) turned into
+        tank axes less the acceleration a_c of the rotation centre. The
+        mesh must have its origin at the law's rotation centre (the source
+        takes r as the cell centre). Times from 0 to endTime (controlDict)
+        every -tableStep (default 1e-3 s)
+
       - \par -time, -latestTime ...
         The usual time selection
 
@@ -39,8 +51,69 @@ Usage
 #include "polyMesh.H"
 #include "tankMotionLaw.H"
 #include "foamMotionSource.H"
+#include "uniformDimensionedFields.H"
+#include "OFstream.H"
 
 using namespace Foam;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The law as tabulatedAccelerationSource's table, in tank axes
+void writeAccelerationTable
+(
+    const tankMotionLaw& law,
+    const Time& runTime,
+    const fileName& file,
+    const scalar step
+)
+{
+    if (!(step > 0))
+    {
+        FatalErrorInFunction
+            << "-tableStep " << step << " must be positive" << exit(FatalError);
+    }
+
+    const uniformDimensionedVectorField g
+    (
+        IOobject
+        (
+            "g",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    const tankKinematics::Vector g0(toTankKinematics(g.value()));
+
+    const scalar endTime = runTime.endTime().value();
+    const label n = ceil(endTime/step - 1e-9);
+
+    OFstream os(file);
+    os.precision(15);
+    os  << "// (t ((a) (Omega) (dOmega/dt))) in tank axes, from the law "
+        << law.type() << nl << '(' << nl;
+    for (label i = 0; i <= n; ++i)
+    {
+        const scalar t = min(i*step, endTime);
+        const tankKinematics::State s(law.state(t));
+
+        const vector a(toFoam(g0 - s.rotateToTank(g0 - s.acceleration)));
+        const vector omega(toFoam(s.rotateToTank(s.omega)));
+        const vector omegaDot(toFoam(s.rotateToTank(s.omegaDot)));
+
+        os  << "    (" << t << " (" << a << ' ' << omega << ' ' << omegaDot
+            << "))" << nl;
+    }
+    os  << ')' << nl;
+
+    Info<< "Wrote " << n + 1 << " times of the law to " << file << nl;
+}
+
+} // End anonymous namespace
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -67,6 +140,21 @@ int main(int argc, char *argv[])
         " selected time instead of checking the mesh"
     );
 
+    argList::addOption
+    (
+        "accelerationTable",
+        "file",
+        "Write the law as a tabulatedAccelerationSource table (tank axes,"
+        " origin at the rotation centre) instead of checking the mesh"
+    );
+
+    argList::addOption
+    (
+        "tableStep",
+        "s",
+        "Time step of the -accelerationTable (default 1e-3)"
+    );
+
     #include "setRootCase.H"
     #include "createTime.H"
 
@@ -74,6 +162,20 @@ int main(int argc, char *argv[])
 
     const tankMotionLaw law(runTime);
     Info<< "Motion law: " << law.type() << nl << endl;
+
+    if (args.found("accelerationTable"))
+    {
+        writeAccelerationTable
+        (
+            law,
+            runTime,
+            args.get<fileName>("accelerationTable"),
+            args.getOrDefault<scalar>("tableStep", 1e-3)
+        );
+
+        Info<< nl << "End\n" << endl;
+        return 0;
+    }
 
     if (args.found("points"))
     {

@@ -38,12 +38,7 @@ Foam::tankFrame::tankFrame(const Time& runTime)
     (
         frameTypeNames.getOrDefault("frame", dict_, frameType::movingMesh)
     ),
-    velocityFromFlux_
-    (
-        dict_.found("velocityFromFlux")
-      ? int(dict_.get<bool>("velocityFromFlux"))
-      : -1
-    ),
+    velocityFromFlux_(dict_.getOrDefault<bool>("velocityFromFlux", false)),
     law_(runTime)
 {
     Info<< "Frame: " << frameTypeNames[type_]
@@ -105,7 +100,7 @@ Foam::autoPtr<Foam::dynamicFvMesh> Foam::tankFrame::newMesh() const
 void Foam::tankFrame::checkPlanar(const fvMesh& mesh) const
 {
     Info<< "Cell velocity from the face fluxes: "
-        << (velocityFromFlux(mesh) ? "yes" : "no") << nl << endl;
+        << (velocityFromFlux_ ? "yes" : "no") << nl << endl;
 
     if (mesh.nGeometricD() == 3 || !law_.moving())
     {

@@ -10,8 +10,8 @@ Description
     sloshingProperties:
     \verbatim
     frame   movingMesh;     // movingMesh (default) | tankFixed
-    velocityFromFlux yes;   // cell velocity from the face fluxes
-                            // (default: yes in 2D, no in 3D)
+    velocityFromFlux no;    // cell velocity from the face fluxes
+                            // (default no)
     \endverbatim
 
     - movingMesh: the mesh moves with the tank motion of constant/
@@ -27,6 +27,17 @@ Description
       fluid and is made relative: U - V(0) - Omega(0) x r, so both frames
       start from the same state (water at rest in the lab, for instance,
       while pitch theta0 sin(wt) starts with an angular velocity).
+
+    velocityFromFlux yes rebuilds the cell velocity from the conservative
+    face fluxes after each pressure correction (UfromFlux.H). It removes
+    the cell-to-cell velocity pattern interFoam's update leaves in an
+    inviscid rotating box, but it is a smoothing of the velocity, applied
+    three times a step, and it takes the momentum out of a jet before the
+    wall pressure stops it: on a rolling tank (SPHERIC test 10 geometry,
+    validation/checks/Allcheck.rollingTank) it lowers the impact peaks by
+    13-36 % in both frames, where interFoam's update agrees with stock
+    interFoam in the tank frame (tabulatedAccelerationSource) within 5 %.
+    So interFoam's update is the default.
 
     2D cases (one cell thick, empty front and back) must rotate about the
     normal of their plane only; any other law is refused before the first
@@ -82,8 +93,8 @@ private:
         frameType type_;
 
         //- Reconstruct the cell velocity from the face fluxes after each
-        //  pressure correction (see UfromFlux.H); -1: by the dimension
-        int velocityFromFlux_;
+        //  pressure correction (see UfromFlux.H)
+        bool velocityFromFlux_;
 
         //- The tank motion, from constant/dynamicMeshDict
         tankMotionLaw law_;
@@ -121,16 +132,10 @@ public:
             return type_ == frameType::tankFixed;
         }
 
-        //- Cell velocity from the face fluxes? Unless the dictionary says,
-        //  in 2D only: it removes the cell-to-cell pattern that interFoam's
-        //  update leaves in a rotating 2D tank. In 3D interFoam's update is
-        //  kept; both agree there (membrane tank in pitch, README)
-        bool velocityFromFlux(const fvMesh& mesh) const
+        //- Cell velocity from the face fluxes (velocityFromFlux)?
+        bool velocityFromFlux() const
         {
-            return
-                velocityFromFlux_ < 0
-              ? mesh.nGeometricD() == 2
-              : velocityFromFlux_ == 1;
+            return velocityFromFlux_;
         }
 
         //- The motion law
