@@ -14,6 +14,12 @@ add_library(mpsNumerics STATIC
     deflation.cpp
     pressurePoisson.cpp
     timeStep.cpp
+    stepNeighbours.cpp
+    stepAcceleration.cpp
+    predictor.cpp
+    wallMotion.cpp
+    pressureStep.cpp
+    correction.cpp
     solver.cpp
 )
 target_include_directories(mpsNumerics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

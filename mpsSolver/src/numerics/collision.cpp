@@ -4,6 +4,7 @@
 #include "collision.hpp"
 
 #include "operators.hpp"
+#include "parallelFor.hpp"
 
 #include <cmath>
 
@@ -22,16 +23,12 @@ std::size_t collide(Particles& particles, const NeighbourList& neighbours,
     du.assign(n, 0.0);
     const double r2max = model.distance*model.distance;
     const double e = model.restitution;
-    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(n);
-    std::size_t pairs = 0;
-
-    #pragma omp parallel for schedule(static) reduction(+:pairs)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    const std::size_t pairs = parallelSum<std::size_t>(n, [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
+        std::size_t count = 0;
         if (particles.type[i] != ParticleType::fluid)
         {
-            continue;
+            return count;
         }
         double dx = 0, dy = 0, dz = 0;
         for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k)
@@ -58,24 +55,23 @@ std::size_t collide(Particles& particles, const NeighbourList& neighbours,
             dx -= share*w*nx;
             dy -= share*w*ny;
             dz -= share*w*nz;
-            ++pairs;
+            ++count;
         }
         du.x[i] = dx;
         du.y[i] = dy;
         du.z[i] = dz;
-    }
+        return count;
+    });
 
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    parallelFor(n, [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         particles.u[i] += du.x[i];
         particles.v[i] += du.y[i];
         particles.w[i] += du.z[i];
         particles.x[i] += dt*du.x[i];
         particles.y[i] += dt*du.y[i];
         particles.z[i] += dt*du.z[i];
-    }
+    });
     return pairs;
 }
 

@@ -3,6 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "deflation.hpp"
 
+#include "parallelFor.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -118,12 +120,10 @@ bool Deflation::compute(const PressureMatrix& A, const std::vector<int>& aggrega
 void Deflation::prolongSolved(Eigen::VectorXd& z) const
 {
     coarseFactor_.solveInPlace(coarse_);
-    const long n = static_cast<long>(z.size());
-    #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
+    parallelFor(static_cast<std::size_t>(z.size()), [&](std::size_t i)
     {
-        z[i] += coarse_[aggregate_[at(i)]];
-    }
+        z[static_cast<long>(i)] += coarse_[aggregate_[i]];
+    });
 }
 
 void Deflation::correctStart(const PressureMatrix& A, const Eigen::VectorXd& b,

@@ -52,7 +52,7 @@ public:
 
     // The lift at time t >= 0: speed t up to the travel, then the travel.
     // The plate slides along itself, so the fluid sees it as a slip wall:
-    // its particles carry the tank's velocity, not the lift's (solver.cpp).
+    // its particles carry the tank's velocity, not the lift's (wallMotion.cpp).
     double lift(double t) const;
 
     double travel() const { return travel_; }

@@ -3,6 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "neighbourSearch.hpp"
 
+#include "parallelFor.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -12,6 +14,19 @@
 
 namespace mps
 {
+
+namespace
+{
+
+// The range of one coordinate over the particles, and how many are not finite
+struct Extent
+{
+    double lo;
+    double hi;
+    std::size_t nonFinite;
+};
+
+} // namespace
 
 void CellList::build(const Particles& particles, double minimumCellSize)
 {
@@ -25,17 +40,23 @@ void CellList::build(const Particles& particles, double minimumCellSize)
     double lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {
-        double l = std::numeric_limits<double>::infinity();
-        double h = -l;
-        std::size_t nonFinite = 0;
         const std::vector<double>& c = *coords[a];
-        #pragma omp parallel for reduction(min:l) reduction(max:h) reduction(+:nonFinite) schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            nonFinite += std::isfinite(c[i]) ? 0 : 1;
-            l = std::min(l, c[i]);
-            h = std::max(h, c[i]);
-        }
+        const double infinity = std::numeric_limits<double>::infinity();
+        const Extent e = parallelReduce(n, Extent{infinity, -infinity, 0},
+            [&](std::size_t i, Extent& partial)
+            {
+                partial.nonFinite += std::isfinite(c[i]) ? 0 : 1;
+                partial.lo = std::min(partial.lo, c[i]);
+                partial.hi = std::max(partial.hi, c[i]);
+            },
+            [](const Extent& x, const Extent& y)
+            {
+                return Extent{std::min(x.lo, y.lo), std::max(x.hi, y.hi),
+                              x.nonFinite + y.nonFinite};
+            });
+        double l = e.lo;
+        double h = e.hi;
+        const std::size_t nonFinite = e.nonFinite;
         if (n == 0)
         {
             l = h = 0;
@@ -73,8 +94,7 @@ void CellList::build(const Particles& particles, double minimumCellSize)
 
     const std::size_t nCells = static_cast<std::size_t>(dims_[0])*dims_[1]*dims_[2];
     cellOfParticle_.resize(n);
-    #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+    parallelFor(n, [&](std::size_t i)
     {
         int c[3];
         for (int a = 0; a < 3; ++a)
@@ -83,7 +103,7 @@ void CellList::build(const Particles& particles, double minimumCellSize)
             c[a] = std::clamp(k, 0, dims_[a] - 1);
         }
         cellOfParticle_[i] = static_cast<std::int32_t>(cellIndex(c[0], c[1], c[2]));
-    }
+    });
 
     // Counting sort; a stable scatter keeps ascending indices in each cell.
     cellStart_.assign(nCells + 1, 0);

@@ -4,6 +4,7 @@
 #include "operators.hpp"
 
 #include "kernel.hpp"
+#include "parallelFor.hpp"
 
 #include <Eigen/Dense>
 
@@ -42,22 +43,14 @@ inline void forNeighbours(const Particles& particles, const NeighbourList& neigh
     }
 }
 
-inline std::ptrdiff_t signedSize(const Particles& particles)
-{
-    return static_cast<std::ptrdiff_t>(particles.size());
-}
-
 } // namespace
 
 void numberDensity(const Particles& particles, const NeighbourList& neighbours,
                    double radius, std::vector<double>& n)
 {
     n.resize(particles.size());
-    const std::ptrdiff_t size = signedSize(particles);
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    parallelFor(particles.size(), [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         double sum = 0;
         // Coincident particles (r = 0) still count: W(0) is finite.
         const double r2max = radius*radius;
@@ -74,7 +67,7 @@ void numberDensity(const Particles& particles, const NeighbourList& neighbours,
             }
         }
         n[i] = sum;
-    }
+    });
 }
 
 void laplacian(const Particles& particles, const NeighbourList& neighbours,
@@ -82,14 +75,11 @@ void laplacian(const Particles& particles, const NeighbourList& neighbours,
                TypeMask targets, TypeMask sources, std::vector<double>& out)
 {
     out.resize(particles.size());
-    const std::ptrdiff_t size = signedSize(particles);
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    parallelFor(particles.size(), [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         if (!inMask(targets, particles.type[i]))
         {
-            continue;
+            return;
         }
         double sum = 0;
         forNeighbours(particles, neighbours, i, model.radius, sources,
@@ -98,7 +88,7 @@ void laplacian(const Particles& particles, const NeighbourList& neighbours,
                 sum += (phi[j] - phi[i])*kernelWeight(std::sqrt(r2), model.radius);
             });
         out[i] = model.coefficient*sum;
-    }
+    });
 }
 
 void velocityLaplacian(const Particles& particles, const NeighbourList& neighbours,
@@ -109,14 +99,11 @@ void velocityLaplacian(const Particles& particles, const NeighbourList& neighbou
     out.x.resize(n);
     out.y.resize(n);
     out.z.resize(n);
-    const std::ptrdiff_t size = signedSize(particles);
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    parallelFor(particles.size(), [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         if (!inMask(targets, particles.type[i]))
         {
-            continue;
+            return;
         }
         double sx = 0, sy = 0, sz = 0;
         forNeighbours(particles, neighbours, i, model.radius, sources,
@@ -130,7 +117,7 @@ void velocityLaplacian(const Particles& particles, const NeighbourList& neighbou
         out.x[i] = model.coefficient*sx;
         out.y[i] = model.coefficient*sy;
         out.z[i] = model.coefficient*sz;
-    }
+    });
 }
 
 void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
@@ -142,14 +129,11 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
     out.x.resize(n);
     out.y.resize(n);
     out.z.resize(n);
-    const std::ptrdiff_t size = signedSize(particles);
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    parallelFor(particles.size(), [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         if (!inMask(targets, particles.type[i]))
         {
-            continue;
+            return;
         }
         double pRef = p[i];
         if (!relative || !(*relative)[i])
@@ -179,7 +163,7 @@ void pressureGradient(const Particles& particles, const NeighbourList& neighbour
         out.x[i] = model.coefficient*gx;
         out.y[i] = model.coefficient*gy;
         out.z[i] = model.coefficient*gz;
-    }
+    });
 }
 
 void pressureGradient(const Particles& particles, const NeighbourList& neighbours,
@@ -222,14 +206,12 @@ void correctedPressureGradient(const Particles& particles, const NeighbourList& 
     out.y.resize(n);
     out.z.resize(n);
     const bool planar = model.dimension == 2;
-    const std::ptrdiff_t size = signedSize(particles);
-    #pragma omp parallel for schedule(dynamic, 64)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    // dynamic: only the surface particles carry the cost of the solve
+    parallelForDynamic(particles.size(), 64, [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         if (!targets[i])
         {
-            continue;
+            return;
         }
         Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
         Eigen::Vector3d b = Eigen::Vector3d::Zero();
@@ -264,7 +246,7 @@ void correctedPressureGradient(const Particles& particles, const NeighbourList& 
             out.y[i] = g(1);
             out.z[i] = g(2);
         }
-    }
+    });
 }
 
 void velocityDivergence(const Particles& particles, const NeighbourList& neighbours,
@@ -272,14 +254,11 @@ void velocityDivergence(const Particles& particles, const NeighbourList& neighbo
                         std::vector<double>& out)
 {
     out.resize(particles.size());
-    const std::ptrdiff_t size = signedSize(particles);
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    parallelFor(particles.size(), [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         if (!inMask(targets, particles.type[i]))
         {
-            continue;
+            return;
         }
         double sum = 0;
         forNeighbours(particles, neighbours, i, model.radius, sources,
@@ -291,7 +270,7 @@ void velocityDivergence(const Particles& particles, const NeighbourList& neighbo
                 sum += (du*dx + dv*dy + dw*dz)/r2*kernelWeight(std::sqrt(r2), model.radius);
             });
         out[i] = model.coefficient*sum;
-    }
+    });
 }
 
 std::array<double, 3> surfaceVector(const Particles& particles, const NeighbourList& neighbours,

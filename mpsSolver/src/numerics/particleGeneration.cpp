@@ -5,6 +5,7 @@
 
 #include "caseValidation.hpp"
 #include "gate.hpp"
+#include "parallelFor.hpp"
 #include "tankShape.hpp"
 
 #include <algorithm>
@@ -64,9 +65,9 @@ Particles generateParticles(const CaseDescription& caseDescription)
 
     const std::size_t nPoints = static_cast<std::size_t>(nI)*nJ*nK;
     std::vector<double> distance(nPoints);
-    #pragma omp parallel for schedule(static)
-    for (int k = 0; k < nK; ++k)
+    parallelFor(static_cast<std::size_t>(nK), [&](std::size_t layer)
     {
+        const int k = static_cast<int>(layer);
         for (int j = 0; j < nJ; ++j)
         {
             for (int i = 0; i < nI; ++i)
@@ -74,7 +75,7 @@ Particles generateParticles(const CaseDescription& caseDescription)
                 distance[flat(i, j, k)] = shape.layerDistance(xAt(i), yAt(j), zAt(k));
             }
         }
-    }
+    });
 
     // Points within the largest support of some inside lattice point.
     std::vector<std::uint8_t> covered;

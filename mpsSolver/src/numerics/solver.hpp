@@ -1,20 +1,29 @@
 // sloshingMPS: the semi-implicit improved-MPS time step.
 //
-// One step from t to t + dt (paper, section "Improved MPS method"):
-//   1. dt from the Courant limit (see timeStep.hpp);
-//   2. neighbour list at r^n, with a skin so that it serves the whole step
-//      (rebuilt once more only if the predictor outran the skin);
-//   3. explicit viscosity: u* = u + dt nu lap u, r* = r + dt u* (fluid);
-//      walls and dummies move to their place at t + dt (the case's motion
-//      law, evaluated once for the time; at rest without one);
-//   4. collisions at r* (collision.hpp);
-//   5. number density n* and free surface at r*;
-//   6. pressure Poisson equation (8) at r*, warm-started from the last step;
-//   7. correction u = u* + dt g - dt/rho grad p, r = r* + dt (u - u*), i.e.
+// One step from t to t + dt (paper, section "Improved MPS method"), each
+// phase a component of its own that owns its work arrays:
+//   1. time step: dt from the Courant limit (timeStep.hpp: largestSpeeds,
+//      chooseDeltaT); u^n kept for the step's acceleration
+//      (stepAcceleration.hpp) and q^n for the pressure's warm start;
+//   2. neighbours: the lists at r^n, with a skin so that they serve the
+//      whole step (stepNeighbours.hpp);
+//   3. predict: explicit viscosity, u* = u + dt nu lap u, r* = r + dt u*
+//      (fluid; predictor.hpp); move walls: walls and dummies to their place
+//      at t + dt (wallMotion.hpp: the case's motion law, evaluated once for
+//      the time; at rest without one);
+//   4. collide at r* (collision.hpp); the lists built once more only if the
+//      predictor and the collisions outran the skin;
+//   5. surface: number density n* and free surface at r*, wet and dry walls
+//      (surfaceDetection.hpp: updateSurface);
+//   6. pressure: eq. (8) at r*, its source, Dirichlet values and solve,
+//      warm-started from the pressure at the start of the step
+//      (pressureStep.hpp);
+//   7. correct: u = u* + dt g - dt/rho grad p, r = r* + dt (u - u*), i.e.
 //      the position advances with the corrected velocity, r^n + dt u^{n+1}
-//      up to the collision shift;
-//   8. a fluid particle that has entered a wall's particle layer is put back
-//      (wallGuard.hpp).
+//      up to the collision shift (correction.hpp);
+//   8. guard walls: a fluid particle that has entered a wall's particle
+//      layer is put back (wallGuard.hpp); the fluid's acceleration over the
+//      step (stepAcceleration.hpp).
 //
 // Gravity and the hydrostatic pressure. The pressure is split as
 // p = rho g.r + q and eq. (8) is solved for q: the hydrostatic part is
@@ -66,20 +75,22 @@
 #pragma once
 
 #include "caseDescription.hpp"
-#include "gate.hpp"
+#include "collision.hpp"
+#include "correction.hpp"
 #include "latticeReference.hpp"
-#include "neighbourSearch.hpp"
-#include "operators.hpp"
 #include "particles.hpp"
+#include "predictor.hpp"
 #include "pressurePoisson.hpp"
+#include "pressureStep.hpp"
+#include "stepAcceleration.hpp"
+#include "stepNeighbours.hpp"
+#include "surfaceDetection.hpp"
 #include "tankShape.hpp"
 #include "tankState.hpp"
 #include "timeStep.hpp"
+#include "wallMotion.hpp"
 
 #include <cstddef>
-#include <cstdint>
-#include <functional>
-#include <vector>
 
 namespace mps
 {
@@ -110,11 +121,6 @@ struct StepTimes
     double total = 0;
     double pressure = 0;
 };
-
-// Fraction of the hydrostatic pressure gradient a fluid particle carries,
-// from n/n0: 1 in the bulk and on a free surface (n/n0 about 0.6-0.7),
-// fading to 0 below n0/4 so that droplets and thin jets fall freely.
-double hydrostaticSupport(double relativeNumberDensity);
 
 class Solver
 {
@@ -156,67 +162,29 @@ public:
     const StepTimes& times() const { return times_; }
 
 private:
-    // Largest squared speeds at the start of a step: of fluid free-surface
-    // particles, and of all other particles
-    struct Speeds
-    {
-        double u2 = 0;
-        double u2Surface = 0;
-    };
-    Speeds speeds() const;
-    double chooseStep(const Speeds& s, double maxStep) const;
-
-    void buildNeighbours();
-    // Whether the number-density radius is the smaller one (2D), so that
-    // nearNeighbours_ is built and used
-    bool separateNearList() const
-    {
-        return reference_.numberDensityRadius < reference_.laplacianRadius;
-    }
-    // The list of the number-density radius: number density, gradient,
-    // divergence, surface detection, collisions.
-    const NeighbourList& near() const
-    {
-        return separateNearList() ? nearNeighbours_ : neighbours_;
-    }
-    double largestDisplacementSinceBuild() const;
-    // Walls and dummies to the tank placed at 'tank', the gate lifted for t
-    void moveWalls(double t, const tankKinematics::State& tank);
-    void updateSurface();
-    void updateGradientFlags();
-    void warmStartFromPressure();
-    // h.r = rho g.r at particle i: the hydrostatic part of p = q + h.r
-    double hydrostatic(std::size_t i) const;
+    double chooseStep(const LargestSpeeds& speeds, double maxStep) const;
 
     CaseDescription case_;
     TankShape shape_;
     Particles particles_;
     LatticeReference reference_;
-    GradientModel gradientModel_;
-    LaplacianModel laplacianModel_;
     TimeStepControl timeStepControl_;
-    PressurePoisson pressure_;
-    Gate gate_;
-    tankKinematics::State tankState_;            // the tank at time_
+    WallMotion walls_;
+    tankKinematics::State tankState_;  // the tank at time_
 
     double time_ = 0;
     double deltaT_ = 0;
     long step_ = 0;
-    double skin_ = 0;
 
-    CellList cells_;
-    NeighbourList neighbours_;      // at the larger of the two radii, plus the skin
-    NeighbourList nearNeighbours_;  // at the number-density radius, where it is the smaller
-    std::vector<double> xBuilt_, yBuilt_, zBuilt_;
-    VectorField work_;
-    std::vector<double> divergence_;
-    std::vector<double> dynamicPressure_;        // q = p - rho g.r
-    std::vector<double> dirichlet_;              // q at the Dirichlet p (surface, dry walls)
-    std::vector<double> gradientPressure_;       // q at max(p, 0)
-    std::vector<double> fullPressure_;           // max(p, 0): correctedSurface
-    std::vector<std::uint8_t> correctedTargets_; // fluid surface: correctedSurface
-    VectorField uStart_;                         // u^n, for the step's acceleration
-    std::vector<std::uint8_t> gradientSource_;
+    // the phases of the step, in their order
+    StepAcceleration acceleration_;
+    StepNeighbours neighbours_;
+    Predictor predictor_;
+    CollisionModel collision_;
+    SurfaceCriteria surfaceCriteria_;
+    PressureStep pressure_;
+    Correction correction_;
+
     StepDiagnostics diagnostics_;
     StepTimes times_;
 };

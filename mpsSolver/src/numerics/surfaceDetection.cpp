@@ -4,6 +4,7 @@
 #include "surfaceDetection.hpp"
 
 #include "operators.hpp"
+#include "parallelFor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,16 +22,12 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
     const double lower = criteria.lowerThreshold*criteria.n0;
     const double upper = criteria.upperThreshold*criteria.n0;
     const double alpha = criteria.vectorRatio*criteria.flatSurfaceVector;
-    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(particles.size());
-
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    parallelFor(particles.size(), [&](std::size_t i)
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         if (particles.type[i] == ParticleType::dummy)
         {
             surface[i] = 0;
-            continue;
+            return;
         }
         bool isSurface = false;
         if (n[i] < lower)
@@ -43,7 +40,47 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
             isSurface = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]) > alpha;
         }
         surface[i] = isSurface ? 1 : 0;
-    }
+    });
+}
+
+void markWetWalls(const Particles& particles, const NeighbourList& neighbours, double radius,
+                  std::vector<std::uint8_t>& surface)
+{
+    const Particles& p = particles;
+    const double r2max = radius*radius;
+    parallelFor(p.size(), [&](std::size_t i)
+    {
+        if (p.type[i] != ParticleType::wall)
+        {
+            return;
+        }
+        bool wet = false;
+        for (std::size_t k = neighbours.begin(i); k < neighbours.end(i) && !wet; ++k)
+        {
+            const std::size_t j = static_cast<std::size_t>(neighbours.neighbour(k));
+            if (p.type[j] != ParticleType::fluid)
+            {
+                continue;
+            }
+            const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+            wet = dx*dx + dy*dy + dz*dz < r2max;
+        }
+        surface[i] = wet ? 0 : 1;
+    });
+}
+
+std::size_t updateSurface(Particles& particles, const NeighbourList& neighbours,
+                          const LatticeReference& ref, const SurfaceCriteria& criteria)
+{
+    numberDensity(particles, neighbours, ref.numberDensityRadius, particles.numberDensity);
+    detectSurface(particles, neighbours, ref, criteria, particles.numberDensity,
+                  particles.surface);
+    markWetWalls(particles, neighbours, ref.numberDensityRadius, particles.surface);
+    const std::vector<std::uint8_t>& surface = particles.surface;
+    return parallelSum<std::size_t>(particles.size(), [&](std::size_t i)
+    {
+        return surface[i];
+    });
 }
 
 double surfacePressure(const Particles& particles, const NeighbourList& neighbours,

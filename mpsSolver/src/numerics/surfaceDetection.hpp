@@ -41,6 +41,24 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
                    const LatticeReference& ref, const SurfaceCriteria& criteria,
                    const std::vector<double>& n, std::vector<std::uint8_t>& surface);
 
+// Wall particles: wet (a fluid particle within `radius`, the number-density
+// radius) walls carry a solved pressure, surface[i] = 0; dry ones are at
+// p = 0, surface[i] = 1. The number-density and eq. (9) criteria are not
+// applied to walls: at the waterline a wall particle lacks the neighbours
+// above it and would be taken as free surface, p = 0, so that the wall stops
+// pushing on the fluid particles next to it, which the interior pressure
+// then drives into the wall (they bunch there).
+void markWetWalls(const Particles& particles, const NeighbourList& neighbours, double radius,
+                  std::vector<std::uint8_t>& surface);
+
+// Step 5: n* (eq. 4), the free surface of the fluid (eqs. 9-10) and the wet
+// and dry walls at the particles' present positions, into
+// particles.numberDensity and particles.surface; `neighbours` the list of
+// the number-density radius. Returns the number of surface particles
+// (fluid and dry walls).
+std::size_t updateSurface(Particles& particles, const NeighbourList& neighbours,
+                          const LatticeReference& ref, const SurfaceCriteria& criteria);
+
 // The pressure at the centre of fluid surface particle i, its Dirichlet
 // value. A lattice particle stands for a cell of side l0 whose outer face is
 // the free surface, so its centre lies l0/2 inside the water: p = 0 there

@@ -3,6 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "timeStep.hpp"
 
+#include "parallelFor.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -66,6 +68,61 @@ double chooseDeltaT(const TimeStepControl& control, double uMax, double uSurface
         dt = std::min(dt, control.maxGrowth*previousDeltaT);
     }
     return dt;
+}
+
+LargestSpeeds largestSpeeds(const Particles& particles)
+{
+    const Particles& p = particles;
+    return parallelReduce(p.size(), LargestSpeeds{},
+        [&](std::size_t i, LargestSpeeds& s)
+        {
+            const double s2 = p.u[i]*p.u[i] + p.v[i]*p.v[i] + p.w[i]*p.w[i];
+            if (p.type[i] == ParticleType::fluid && p.surface[i])
+            {
+                s.u2Surface = std::max(s.u2Surface, s2);
+            }
+            else
+            {
+                s.u2 = std::max(s.u2, s2);
+            }
+        },
+        [](const LargestSpeeds& a, const LargestSpeeds& b)
+        {
+            return LargestSpeeds{std::max(a.u2, b.u2), std::max(a.u2Surface, b.u2Surface)};
+        });
+}
+
+namespace
+{
+
+struct SpeedSum
+{
+    double sum = 0;
+    double max = 0;
+    std::size_t count = 0;
+};
+
+} // namespace
+
+FluidSpeeds fluidSpeeds(const Particles& particles)
+{
+    const Particles& p = particles;
+    const SpeedSum s = parallelReduce(p.size(), SpeedSum{},
+        [&](std::size_t i, SpeedSum& partial)
+        {
+            if (p.type[i] == ParticleType::fluid)
+            {
+                const double speed = std::sqrt(p.u[i]*p.u[i] + p.v[i]*p.v[i] + p.w[i]*p.w[i]);
+                partial.max = std::max(partial.max, speed);
+                partial.sum += speed;
+                ++partial.count;
+            }
+        },
+        [](const SpeedSum& a, const SpeedSum& b)
+        {
+            return SpeedSum{a.sum + b.sum, std::max(a.max, b.max), a.count + b.count};
+        });
+    return FluidSpeeds{s.count > 0 ? s.sum/static_cast<double>(s.count) : 0.0, s.max};
 }
 
 } // namespace mps

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "caseDescription.hpp"
+#include "particles.hpp"
 
 namespace mps
 {
@@ -33,6 +34,25 @@ struct TimeStepControl
 // step moves at most maxCo l0:  (uMax + |g| dt) dt <= maxCo l0, and a fluid
 // free-surface particle starting at uSurface at most surfaceMaxCo l0. The
 // gravity term bounds the first step of a fluid at rest.
+// Largest squared speeds at the start of a step: of the fluid free-surface
+// particles (at the last step's n*), which have their own Courant limit,
+// and of all other particles
+struct LargestSpeeds
+{
+    double u2 = 0;
+    double u2Surface = 0;
+};
+LargestSpeeds largestSpeeds(const Particles& particles);
+
+// Mean and largest speed of the fluid particles (0 without fluid): the
+// Courant numbers of the log
+struct FluidSpeeds
+{
+    double mean = 0;
+    double max = 0;
+};
+FluidSpeeds fluidSpeeds(const Particles& particles);
+
 double chooseDeltaT(const TimeStepControl& control, double uMax, double uSurface,
                     double previousDeltaT, double maxStep);
 

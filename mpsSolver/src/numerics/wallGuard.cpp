@@ -3,6 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "wallGuard.hpp"
 
+#include "parallelFor.hpp"
+
 namespace mps
 {
 
@@ -19,16 +21,11 @@ double dot(const vec3& a, const vec3& b)
 std::size_t keepInsideTank(Particles& p, const TankShape& shape,
                            const tankKinematics::State& tank, double margin)
 {
-    const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(p.size());
-    std::size_t returned = 0;
-
-    #pragma omp parallel for schedule(static) reduction(+:returned)
-    for (std::ptrdiff_t ii = 0; ii < size; ++ii)
+    return parallelSum<std::size_t>(p.size(), [&](std::size_t i) -> std::size_t
     {
-        const std::size_t i = static_cast<std::size_t>(ii);
         if (p.type[i] != ParticleType::fluid)
         {
-            continue;
+            return 0;
         }
         const vec3 q0 = toVec3(tank.toTankFrame(tankKinematics::Vector(p.x[i], p.y[i], p.z[i])));
         vec3 q = q0;
@@ -61,9 +58,8 @@ std::size_t keepInsideTank(Particles& p, const TankShape& shape,
         }
         if (!moved)
         {
-            continue;
+            return 0;
         }
-        ++returned;
         // moved by the change of q turned into the lab: a 2D particle keeps
         // its plane exactly (the moves have no y component there)
         const vec3 dx =
@@ -93,8 +89,8 @@ std::size_t keepInsideTank(Particles& p, const TankShape& shape,
         p.u[i] = u[0] + uWall[0];
         p.v[i] = u[1] + uWall[1];
         p.w[i] = u[2] + uWall[2];
-    }
-    return returned;
+        return 1;
+    });
 }
 
 } // namespace mps
