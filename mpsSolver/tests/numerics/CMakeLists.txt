@@ -13,6 +13,7 @@ add_executable(test_numerics
     conjugateGradientTest.cpp
     pressurePoissonTest.cpp
     solverTest.cpp
+    parallelForTest.cpp
 )
 target_link_libraries(test_numerics PRIVATE mpsNumerics GTest::gtest GTest::gtest_main)
 include(GoogleTest)
