@@ -92,16 +92,20 @@ def surface_elevation_amplitude(x: float, *, length: float, depth: float, amplit
     return float(np.sum(alpha * k * np.tanh(k * depth) * np.sin(k * x))) / omega
 
 
-def harmonic_amplitude(t, p, omega: float, extra=()) -> float:
+def harmonic_amplitude(t, p, omega: float, extra=(), trend: int = 0) -> float:
     """Amplitude of the component of frequency w (rad/s) of a series p(t),
     by least squares on a constant, cos and sin at w, and at each frequency
     of ``extra`` (e.g. the free first mode a ramped start leaves), over the
-    whole series given."""
+    whole series given. ``trend`` > 0 fits a polynomial of that degree in t
+    as well: a slow drift of the level over the window (the particle
+    solver's creep) otherwise leaks into the harmonic terms."""
     t = np.asarray(t, dtype=float)
     p = np.asarray(p, dtype=float)
     columns = [np.ones_like(t), np.cos(omega * t), np.sin(omega * t)]
     for w in extra:
         columns += [np.cos(w * t), np.sin(w * t)]
+    s = (t - t.mean()) / max(np.ptp(t), 1e-300)
+    columns += [s ** k for k in range(1, trend + 1)]
     a = np.column_stack(columns)
     coef, *_ = np.linalg.lstsq(a, p, rcond=None)
     return float(math.hypot(coef[1], coef[2]))

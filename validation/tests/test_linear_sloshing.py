@@ -71,6 +71,18 @@ def test_harmonic_amplitude_separates_the_forced_and_free_components():
     assert abs(ls.harmonic_amplitude(t, p - 0.01 * t, w) - 7.3) > 1e-3
 
 
+def test_harmonic_amplitude_with_a_trend_is_free_of_a_drifting_level():
+    # a level creeping by 13.5 Pa/s and 0.4 Pa/s^2, as the particle
+    # solver's does, over 10.4 s of a 7.3 Pa forced component
+    t = np.linspace(5.6, 16.0, 5201)
+    w, w1 = 3.49, 5.82
+    p = 2500 + 13.5 * (t - 5.6) + 0.4 * (t - 5.6) ** 2 \
+        + 7.3 * np.sin(w * t + 0.4) + 2.1 * np.cos(w1 * t - 1.0)
+    assert ls.harmonic_amplitude(t, p, w, extra=(w1,), trend=2) == pytest.approx(7.3, rel=1e-9)
+    # the constant alone leaves the drift in the fit: off by more than 10 %
+    assert abs(ls.harmonic_amplitude(t, p, w, extra=(w1,)) / 7.3 - 1) > 0.1
+
+
 def test_step_noise_of_white_noise_on_a_smooth_signal_is_its_deviation():
     rng = np.random.default_rng(7)
     t = np.linspace(0, 10, 200001)

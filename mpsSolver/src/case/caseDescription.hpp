@@ -120,6 +120,11 @@ struct MpsNumerics
     double surfaceThreshold = 0.80;    // n < beta1 n0: surface
     double surfaceUpperThreshold = 0.97;  // n > beta2 n0: interior
     double surfaceVectorRatio = 0.9;   // |F| > ratio |F|0: surface, eq. (10)
+    // Half-angle (degrees) of the cone about the outward normal F/|F| that
+    // must hold no neighbour for a fluid particle of eqs. (9)-(10) to be
+    // surface (surfaceDetection.hpp); 0: no such test, the paper's
+    // detection. In [0, 90).
+    double surfaceConeAngle = 0;
     // Dirichlet value of a fluid surface particle: halfCell, the pressure
     // of the half cell of water between its centre and the free surface
     // (surfaceDetection.hpp), so that p = 0 holds at the free surface and a

@@ -227,6 +227,8 @@ void checkNumerics(const MpsNumerics& n)
             "surfaceUpperThreshold = " + text(n.surfaceUpperThreshold)
           + " must lie in [surfaceThreshold = " + text(n.surfaceThreshold) + ", 1]");
     above(n.surfaceVectorRatio, 0, "numerics.surfaceVectorRatio");
+    require(n.surfaceConeAngle >= 0 && n.surfaceConeAngle < 90, {"numerics.surfaceConeAngle"},
+            "must lie in [0, 90) (degrees), got " + text(n.surfaceConeAngle));
     within(n.correctionEigenvalue, 0, 1, true, "numerics.correctionEigenvalue");
     within(n.maxCo, 0, 1, true, "numerics.maxCo");
     within(n.surfaceMaxCo, 0, 1, true, "numerics.surfaceMaxCo");

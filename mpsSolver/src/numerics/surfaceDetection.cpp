@@ -12,6 +12,42 @@
 namespace mps
 {
 
+namespace
+{
+
+// No neighbour within the model's radius in the cone of the given cosine
+// about the outward normal F/|F| of eq. (9). Without a normal (|F| = 0) the
+// particle is left surface.
+bool openAlongNormal(const Particles& particles, const NeighbourList& neighbours,
+                     const GradientModel& model, std::size_t i, double coneCosine)
+{
+    const auto F = surfaceVector(particles, neighbours, model, i);
+    const double length = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]);
+    if (!(length > 1e-12))
+    {
+        return true;
+    }
+    const double r2max = model.radius*model.radius;
+    const double xi = particles.x[i], yi = particles.y[i], zi = particles.z[i];
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k)
+    {
+        const std::size_t j = static_cast<std::size_t>(neighbours.neighbour(k));
+        const double dx = particles.x[j] - xi, dy = particles.y[j] - yi, dz = particles.z[j] - zi;
+        const double r2 = dx*dx + dy*dy + dz*dz;
+        if (r2 >= r2max || !(r2 > 0))
+        {
+            continue;
+        }
+        if (dx*F[0] + dy*F[1] + dz*F[2] > coneCosine*std::sqrt(r2)*length)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
 void detectSurface(const Particles& particles, const NeighbourList& neighbours,
                    const LatticeReference& ref, const SurfaceCriteria& criteria,
                    const std::vector<double>& n, std::vector<std::uint8_t>& surface)
@@ -21,6 +57,9 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
     const double lower = criteria.lowerThreshold*criteria.n0;
     const double upper = criteria.upperThreshold*criteria.n0;
     const double alpha = criteria.vectorRatio*criteria.flatSurfaceVector;
+    const bool cone = criteria.coneAngle > 0;
+    const double coneCosine = std::cos(criteria.coneAngle*std::acos(-1.0)/180);
+    const double spray = spraySurfaceDensity*criteria.n0;
     const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(particles.size());
 
     #pragma omp parallel for schedule(static)
@@ -41,6 +80,10 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
         {
             const auto F = surfaceVector(particles, neighbours, model, i);
             isSurface = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]) > alpha;
+        }
+        if (isSurface && cone && particles.type[i] == ParticleType::fluid && !(n[i] < spray))
+        {
+            isSurface = openAlongNormal(particles, neighbours, model, i, coneCosine);
         }
         surface[i] = isSurface ? 1 : 0;
     }

@@ -21,13 +21,20 @@ struct SurfaceCriteria
     double upperThreshold = 0.97;  // beta2: n > beta2 n0 is interior
     double vectorRatio = 0.9;      // in between: surface when |F| > ratio |F|0
     double flatSurfaceVector = 0;  // |F|0
+    double coneAngle = 0;          // degrees; 0: no cone test (surfaceConeAngle)
 
     static SurfaceCriteria from(const LatticeReference& ref, const MpsNumerics& numerics)
     {
         return {ref.n0, numerics.surfaceThreshold, numerics.surfaceUpperThreshold,
-                numerics.surfaceVectorRatio, ref.flatSurfaceVector};
+                numerics.surfaceVectorRatio, ref.flatSurfaceVector, numerics.surfaceConeAngle};
     }
 };
+
+// Below this n/n0 a fluid particle is spray (a droplet, a line of
+// particles), surface without the cone test: its few neighbours give no
+// reliable normal. The same n0/2 at which the hydrostatic support of
+// solver.hpp is full.
+constexpr double spraySurfaceDensity = 0.5;
 
 // Two-stage test on fluid and wall particles (dummies are never surface):
 // a particle with few neighbours is surface; one with a nearly full
@@ -37,6 +44,12 @@ struct SurfaceCriteria
 // sealed one; under the water their neighbourhood (fluid, wall, dummies) is
 // full and they stay in the pressure solve. n is the number density at the
 // current positions (eq. 4, numberDensityRadius, all neighbour types).
+// With a coneAngle > 0 a fluid particle that eqs. (9)-(10) take for surface,
+// n >= spraySurfaceDensity n0, is surface only if no neighbour (of any type)
+// within the number-density radius lies in the cone of that half-angle about
+// its outward normal F/|F|: the water must be open above a surface particle.
+// A particle at a void inside a disordered interior (n < beta1 n0, its
+// neighbours all round) fails it and stays an unknown of eq. (8).
 void detectSurface(const Particles& particles, const NeighbourList& neighbours,
                    const LatticeReference& ref, const SurfaceCriteria& criteria,
                    const std::vector<double>& n, std::vector<std::uint8_t>& surface);

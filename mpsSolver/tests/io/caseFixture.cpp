@@ -83,6 +83,7 @@ CaseFixture::CaseFixture()
         "surfaceThreshold      0.8;\n"
         "surfaceUpperThreshold 0.95;\n"
         "surfaceVectorRatio    0.8;\n"
+        "surfaceConeAngle      40;\n"
         "surfacePressure       zero;\n"
         "collisionDistance     0.45;\n"
         "maxCo                 0.12;\n"

@@ -53,6 +53,7 @@ TEST(caseReader, readsEveryFile)
     EXPECT_EQ(c.numerics.surfaceThreshold, 0.8);
     EXPECT_EQ(c.numerics.surfaceUpperThreshold, 0.95);
     EXPECT_EQ(c.numerics.surfaceVectorRatio, 0.8);
+    EXPECT_EQ(c.numerics.surfaceConeAngle, 40);
     EXPECT_EQ(c.numerics.surfacePressure, SurfacePressure::zero);
     EXPECT_EQ(c.numerics.collisionDistance, 0.45);
     EXPECT_EQ(c.numerics.maxCo, 0.12);
@@ -392,6 +393,8 @@ INSTANTIATE_TEST_SUITE_P(mpsDict, caseReaderErrors, ::testing::Values(
     BadCase{"system/mpsDict", "surfacePressure       zero;", "pressureGradiant minimum;", "pressureGradiant", "pressureGradiant", "is not known (did you mean 'pressureGradient'?)"},
     BadCase{"system/mpsDict", "surfacePressure       zero;", "correctionEigenvalue 0;", "correctionEigenvalue", "correctionEigenvalue 0", "must lie in (0, 1], got 0"},
     BadCase{"system/mpsDict", "surfacePressure       zero;", "correctionEigenvalue 1.5;", "correctionEigenvalue", "correctionEigenvalue 1.5", "must lie in (0, 1], got 1.5"},
+    BadCase{"system/mpsDict", "surfaceConeAngle      40;", "surfaceConeAngle 90;", "surfaceConeAngle", "surfaceConeAngle 90", "must lie in [0, 90) (degrees), got 90"},
+    BadCase{"system/mpsDict", "surfaceConeAngle      40;", "surfaceConeAngle -5;", "surfaceConeAngle", "surfaceConeAngle -5", "must lie in [0, 90) (degrees), got -5"},
     BadCase{"system/mpsDict", "sourceBlending        0.02;", "sourceBlending 2;", "sourceBlending", "sourceBlending 2", "must lie in [0, 1]"},
     BadCase{"system/mpsDict", "surfaceUpperThreshold 0.95;", "surfaceUpperThreshold 0.7;", "surfaceUpperThreshold", "surfaceUpperThreshold 0.7", "surfaceUpperThreshold = 0.7 must lie in [surfaceThreshold = 0.8, 1]"},
     // the default surfaceUpperThreshold (0.97) below the given threshold: the given one is named

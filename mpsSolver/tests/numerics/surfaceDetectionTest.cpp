@@ -58,6 +58,79 @@ TEST(SurfaceDetection, TheSurfaceVectorStageAloneFindsTheSameLayer)
     expectOuterLayerOnly(3, 8, numerics);
 }
 
+TEST(SurfaceDetection, TheConeTestKeepsTheOuterLayerOfABlock)
+{
+    // every face, edge and corner particle of a lattice block is open along
+    // its outward normal: its neighbours lie at 90 degrees or more from it
+    MpsNumerics numerics;
+    numerics.surfaceConeAngle = 45;
+    expectOuterLayerOnly(2, 14, numerics);
+    expectOuterLayerOnly(3, 9, numerics);
+}
+
+// A void inside the water: the +x and +z (and in 3D +y) neighbours of a
+// particle at the centre of a block removed. Its number density falls below
+// beta1 n0 (the nearest of its neighbours are gone), so the number-density
+// stage of eq. (10) takes it for free surface, although the diagonal
+// neighbour, (1, 1) l0 in 2D and (1, 1, 1) l0 in 3D, closes the void along
+// its outward normal. With the cone test
+// it is interior; the block's outer layer is unchanged.
+TEST(SurfaceDetection, AVoidInsideTheWaterIsNotFreeSurfaceWithTheConeTest)
+{
+    const double l0 = 0.01;
+    for (int D : {2, 3})
+    {
+        const int n = D == 2 ? 14 : 9;
+        const int mid = n/2, jMid = D == 3 ? n/2 : 0;
+        const Particles block = test::latticeBlock(D, l0, n, n, n);
+        const std::size_t right = test::blockIndex(D, n, n, mid + 1, jMid, mid);
+        const std::size_t above = test::blockIndex(D, n, n, mid, jMid, mid + 1);
+        const std::size_t behind = D == 3 ? test::blockIndex(D, n, n, mid, jMid + 1, mid) : block.size();
+        const std::size_t centre = test::blockIndex(D, n, n, mid, jMid, mid);
+        Particles p;
+        std::size_t probe = 0;
+        for (std::size_t i = 0; i < block.size(); ++i)
+        {
+            if (i == right || i == above || i == behind)
+            {
+                continue;
+            }
+            if (i == centre)
+            {
+                probe = p.size();
+            }
+            p.add(ParticleType::fluid, block.x[i], block.y[i], block.z[i]);
+        }
+        const LatticeReference ref = latticeReference(D, l0, 2.1, D == 3 ? 2.1 : 4.0);
+        const auto nb = test::neighbourhood(p, ref.numberDensityRadius);
+        std::vector<double> density;
+        numberDensity(p, nb.list, ref.numberDensityRadius, density);
+        ASSERT_LT(density[probe], 0.80*ref.n0) << D << "D";
+        ASSERT_GT(density[probe], spraySurfaceDensity*ref.n0) << D << "D";
+
+        MpsNumerics numerics;
+        std::vector<std::uint8_t> paper, cone;
+        detectSurface(p, nb.list, ref, SurfaceCriteria::from(ref, numerics), density, paper);
+        numerics.surfaceConeAngle = 45;
+        detectSurface(p, nb.list, ref, SurfaceCriteria::from(ref, numerics), density, cone);
+        EXPECT_EQ(paper[probe], 1) << D << "D: eq. (10) alone";
+        EXPECT_EQ(cone[probe], 0) << D << "D: with the cone test";
+        std::size_t outerCount = 0, outerPaper = 0, outerCone = 0, innerCone = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            const auto edge = [&](double c) { return c < l0 || c > (n - 1)*l0; };
+            const bool outer = edge(p.x[i]) || edge(p.z[i]) || (D == 3 && edge(p.y[i]));
+            outerCount += outer;
+            outerPaper += outer && paper[i];
+            outerCone += outer && cone[i];
+            innerCone += !outer && cone[i];
+        }
+        EXPECT_EQ(outerPaper, outerCount) << D << "D outer layer, eq. (10) alone";
+        EXPECT_EQ(outerCone, outerCount) << D << "D outer layer, with the cone test";
+        EXPECT_EQ(innerCone, 0u) << D << "D inside, with the cone test";
+    }
+}
+
 TEST(SurfaceDetection, DummiesAreNeverSurfaceWallsAre)
 {
     const double l0 = 0.005;

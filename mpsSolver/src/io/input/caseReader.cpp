@@ -202,7 +202,7 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n, ValueSources& sourc
         d,
         {
             "numberDensityRadius", "laplacianRadius", "sourceBlending",
-            "surfaceThreshold", "surfaceUpperThreshold", "surfaceVectorRatio",
+            "surfaceThreshold", "surfaceUpperThreshold", "surfaceVectorRatio", "surfaceConeAngle",
             "collisionDistance", "collisionRestitution", "dummyLayers",
             "sensorFitRadius", "pressureTolerance", "pressureMaxIter",
             "pressurePreconditioner", "pressureDeflation", "pressureSolver", "maxCo",
@@ -216,6 +216,7 @@ MpsNumerics readNumerics(const Dictionary& d, MpsNumerics n, ValueSources& sourc
     r.optional("surfaceThreshold", n.surfaceThreshold);
     r.optional("surfaceUpperThreshold", n.surfaceUpperThreshold);
     r.optional("surfaceVectorRatio", n.surfaceVectorRatio);
+    r.optional("surfaceConeAngle", n.surfaceConeAngle);
     r.word("surfacePressure", n.surfacePressure,
            Words<SurfacePressure>{{"halfCell", SurfacePressure::halfCell}, {"zero", SurfacePressure::zero}});
     r.word("pressureGradient", n.pressureGradient,
