@@ -6,6 +6,7 @@
 #include "operators.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 
@@ -16,17 +17,11 @@ namespace
 {
 
 // No neighbour within the model's radius in the cone of the given cosine
-// about the outward normal F/|F| of eq. (9). Without a normal (|F| = 0) the
-// particle is left surface.
+// about the outward normal F/|F| (F of eq. 9, |F| > 0).
 bool openAlongNormal(const Particles& particles, const NeighbourList& neighbours,
-                     const GradientModel& model, std::size_t i, double coneCosine)
+                     const GradientModel& model, std::size_t i,
+                     const std::array<double, 3>& F, double length, double coneCosine)
 {
-    const auto F = surfaceVector(particles, neighbours, model, i);
-    const double length = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]);
-    if (!(length > 1e-12))
-    {
-        return true;
-    }
     const double r2max = model.radius*model.radius;
     const double xi = particles.x[i], yi = particles.y[i], zi = particles.z[i];
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k)
@@ -75,15 +70,20 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
         if (n[i] < lower)
         {
             isSurface = true;
+            // the two stages disagree (few neighbours, not lopsided): with
+            // the cone test the water must be open along the normal
+            if (cone && particles.type[i] == ParticleType::fluid && !(n[i] < spray))
+            {
+                const auto F = surfaceVector(particles, neighbours, model, i);
+                const double length = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]);
+                isSurface = length > alpha || !(length > 1e-12)
+                    || openAlongNormal(particles, neighbours, model, i, F, length, coneCosine);
+            }
         }
         else if (n[i] <= upper)
         {
             const auto F = surfaceVector(particles, neighbours, model, i);
             isSurface = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]) > alpha;
-        }
-        if (isSurface && cone && particles.type[i] == ParticleType::fluid && !(n[i] < spray))
-        {
-            isSurface = openAlongNormal(particles, neighbours, model, i, coneCosine);
         }
         surface[i] = isSurface ? 1 : 0;
     }

@@ -44,12 +44,13 @@ constexpr double spraySurfaceDensity = 0.5;
 // sealed one; under the water their neighbourhood (fluid, wall, dummies) is
 // full and they stay in the pressure solve. n is the number density at the
 // current positions (eq. 4, numberDensityRadius, all neighbour types).
-// With a coneAngle > 0 a fluid particle that eqs. (9)-(10) take for surface,
-// n >= spraySurfaceDensity n0, is surface only if no neighbour (of any type)
-// within the number-density radius lies in the cone of that half-angle about
-// its outward normal F/|F|: the water must be open above a surface particle.
-// A particle at a void inside a disordered interior (n < beta1 n0, its
-// neighbours all round) fails it and stays an unknown of eq. (8).
+// With a coneAngle > 0 a fluid particle that only the number-density stage
+// takes for surface (n0/2 <= n < beta1 n0, |F| <= ratio |F|0: few
+// neighbours, but not on one side) is surface only if no neighbour (of any
+// type) within the number-density radius lies in the cone of that
+// half-angle about its outward normal F/|F|: the water must be open above
+// it. A particle at a void inside a disordered interior fails it and stays
+// an unknown of eq. (8); a lopsided one (a face, a crest) is not tested.
 void detectSurface(const Particles& particles, const NeighbourList& neighbours,
                    const LatticeReference& ref, const SurfaceCriteria& criteria,
                    const std::vector<double>& n, std::vector<std::uint8_t>& surface);

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mps
 {
 namespace
@@ -60,8 +62,8 @@ TEST(SurfaceDetection, TheSurfaceVectorStageAloneFindsTheSameLayer)
 
 TEST(SurfaceDetection, TheConeTestKeepsTheOuterLayerOfABlock)
 {
-    // every face, edge and corner particle of a lattice block is open along
-    // its outward normal: its neighbours lie at 90 degrees or more from it
+    // the faces, edges and corners of a lattice block are lopsided (|F| >
+    // 0.9 |F|0) or open along their outward normal: the test leaves them
     MpsNumerics numerics;
     numerics.surfaceConeAngle = 45;
     expectOuterLayerOnly(2, 14, numerics);
@@ -71,9 +73,9 @@ TEST(SurfaceDetection, TheConeTestKeepsTheOuterLayerOfABlock)
 // A void inside the water: the +x and +z (and in 3D +y) neighbours of a
 // particle at the centre of a block removed. Its number density falls below
 // beta1 n0 (the nearest of its neighbours are gone), so the number-density
-// stage of eq. (10) takes it for free surface, although the diagonal
-// neighbour, (1, 1) l0 in 2D and (1, 1, 1) l0 in 3D, closes the void along
-// its outward normal. With the cone test
+// stage of eq. (10) takes it for free surface, although its surface vector
+// is not lopsided (|F| < 0.9 |F|0) and the diagonal neighbour, (1, 1) l0 in
+// 2D and (1, 1, 1) l0 in 3D, closes the void along its outward normal. With the cone test
 // it is interior; the block's outer layer is unchanged.
 TEST(SurfaceDetection, AVoidInsideTheWaterIsNotFreeSurfaceWithTheConeTest)
 {
@@ -107,6 +109,8 @@ TEST(SurfaceDetection, AVoidInsideTheWaterIsNotFreeSurfaceWithTheConeTest)
         numberDensity(p, nb.list, ref.numberDensityRadius, density);
         ASSERT_LT(density[probe], 0.80*ref.n0) << D << "D";
         ASSERT_GT(density[probe], spraySurfaceDensity*ref.n0) << D << "D";
+        const auto F = surfaceVector(p, nb.list, GradientModel::from(ref), probe);
+        ASSERT_LT(std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]), 0.9*ref.flatSurfaceVector) << D << "D";
 
         MpsNumerics numerics;
         std::vector<std::uint8_t> paper, cone;
