@@ -121,8 +121,10 @@ struct MpsNumerics
     double surfaceUpperThreshold = 0.97;  // n > beta2 n0: interior
     double surfaceVectorRatio = 0.9;   // |F| > ratio |F|0: surface, eq. (10)
     // Half-angle (degrees) of the cone about the outward normal F/|F| that
-    // must hold no neighbour for a fluid particle of eqs. (9)-(10) to be
-    // surface (surfaceDetection.hpp); 0: no such test, the paper's
+    // must hold no neighbour for a fluid particle that only the number-
+    // density stage takes for surface (n0/2 <= n < beta1 n0, |F| <= ratio
+    // |F|0) to stay surface: a void inside a disordered interior is not a
+    // free surface (surfaceDetection.hpp); 0: no such test, the paper's
     // detection. In [0, 90).
     double surfaceConeAngle = 0;
     // Dirichlet value of a fluid surface particle: halfCell, the pressure
