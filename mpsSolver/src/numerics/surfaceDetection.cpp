@@ -7,11 +7,42 @@
 #include "parallelFor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 
 namespace mps
 {
+
+namespace
+{
+
+// No neighbour within the model's radius in the cone of the given cosine
+// about the outward normal F/|F| (F of eq. 9, |F| > 0).
+bool openAlongNormal(const Particles& particles, const NeighbourList& neighbours,
+                     const GradientModel& model, std::size_t i,
+                     const std::array<double, 3>& F, double length, double coneCosine)
+{
+    const double r2max = model.radius*model.radius;
+    const double xi = particles.x[i], yi = particles.y[i], zi = particles.z[i];
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k)
+    {
+        const std::size_t j = static_cast<std::size_t>(neighbours.neighbour(k));
+        const double dx = particles.x[j] - xi, dy = particles.y[j] - yi, dz = particles.z[j] - zi;
+        const double r2 = dx*dx + dy*dy + dz*dz;
+        if (r2 >= r2max || !(r2 > 0))
+        {
+            continue;
+        }
+        if (dx*F[0] + dy*F[1] + dz*F[2] > coneCosine*std::sqrt(r2)*length)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
 
 void detectSurface(const Particles& particles, const NeighbourList& neighbours,
                    const LatticeReference& ref, const SurfaceCriteria& criteria,
@@ -22,6 +53,9 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
     const double lower = criteria.lowerThreshold*criteria.n0;
     const double upper = criteria.upperThreshold*criteria.n0;
     const double alpha = criteria.vectorRatio*criteria.flatSurfaceVector;
+    const bool cone = criteria.coneAngle > 0;
+    const double coneCosine = std::cos(criteria.coneAngle*std::acos(-1.0)/180);
+    const double spray = spraySurfaceDensity*criteria.n0;
     parallelFor(particles.size(), [&](std::size_t i)
     {
         if (particles.type[i] == ParticleType::dummy)
@@ -33,6 +67,15 @@ void detectSurface(const Particles& particles, const NeighbourList& neighbours,
         if (n[i] < lower)
         {
             isSurface = true;
+            // the two stages disagree (few neighbours, not lopsided): with
+            // the cone test the water must be open along the normal
+            if (cone && particles.type[i] == ParticleType::fluid && !(n[i] < spray))
+            {
+                const auto F = surfaceVector(particles, neighbours, model, i);
+                const double length = std::sqrt(F[0]*F[0] + F[1]*F[1] + F[2]*F[2]);
+                isSurface = length > alpha || !(length > 1e-12)
+                    || openAlongNormal(particles, neighbours, model, i, F, length, coneCosine);
+            }
         }
         else if (n[i] <= upper)
         {
