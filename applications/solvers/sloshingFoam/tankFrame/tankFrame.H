@@ -34,9 +34,10 @@ Description
     inviscid rotating box, but it is a smoothing of the velocity, applied
     three times a step, and it takes the momentum out of a jet before the
     wall pressure stops it: on a rolling tank (SPHERIC test 10 geometry,
-    validation/checks/Allcheck.rollingTank) it lowers the impact peaks by
-    13-36 % in both frames, where interFoam's update agrees with stock
-    interFoam in the tank frame (tabulatedAccelerationSource) within 5 %.
+    validation/checks/Allcheck.rollingTank, 10 mm cells) it lowers the
+    impact peaks by 15-48 % in the two frames, where interFoam's update
+    agrees with stock interFoam in the tank frame
+    (tabulatedAccelerationSource) within 5.2 %.
     So interFoam's update is the default.
 
     2D cases (one cell thick, empty front and back) must rotate about the
